@@ -45,7 +45,10 @@ pub use attributes::{
 pub use error::{ErrorCode, PhigsError};
 pub use input::{EchoSwitch, OperatingMode, PickStatus, PickStep};
 pub use message::{Batch, ClientMessage, Event, ServerMessage};
-pub use node::{NodeKindSpec, Transform3, WORLD_NODE};
+pub use node::{
+    CameraLookat, CameraProjection, CameraSpec, DofKey, FreeKey, KeyframeTrack, NodeKindSpec,
+    PostedNode, TcbSpec, Transform3, TransientSpec, WORLD_NODE,
+};
 pub use operation::{
     CompositionType, ControlFlag, ImageFormat, InteriorStyle, Operation, RegenerationFlag,
     WorkstationType,

@@ -94,4 +94,16 @@ pub enum Event {
         /// Workstation identifier.
         workstation: i32,
     },
+    /// Nodes were changed by another session or by keyframe playback.
+    /// Sent to sessions subscribed with
+    /// [`crate::Operation::SubscribeNodeEvents`], at most once per batch or
+    /// playback frame.
+    NodesChanged {
+        /// The session that changed them; none for playback.
+        by: Option<u64>,
+        /// The nodes edited (set, transient, docked, created, deleted,
+        /// renamed, transferred), ascending; nodes they move are not
+        /// listed.
+        nodes: Vec<i32>,
+    },
 }

@@ -93,3 +93,148 @@ pub enum NodeKindSpec {
         data: Vec<u8>,
     },
 }
+
+/// A camera node's projection.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CameraProjection {
+    /// Parallel to the viewing direction (the camera's -z), showing
+    /// `window` of the camera's xy plane at zoom 1.
+    Parallel {
+        /// `[u_min, u_max, v_min, v_max]` in camera units.
+        window: [f64; 4],
+    },
+    /// Towards the camera's origin.
+    Perspective {
+        /// The vertical field of view at zoom 1, in radians, in (0, π).
+        field_of_view: f64,
+        /// Width over height of the window, positive.
+        aspect: f64,
+    },
+}
+
+/// How a camera node's frame is set: its own frame, or relative to a view
+/// node (the chapter's four lookat modes).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CameraLookat {
+    /// The camera node's own frame (looking down its -z, y up).
+    Default,
+    /// From the camera node's origin towards the view node's origin.
+    To {
+        /// The view node.
+        view_node: i32,
+        /// The reference up vector, in world coordinates.
+        up: [f64; 3],
+    },
+    /// From the view node's origin, turned by two polar angles.
+    From {
+        /// The view node.
+        view_node: i32,
+        /// Turn about the view node's y axis, radians.
+        azimuth: f64,
+        /// Tilt above the view node's xz plane, radians.
+        elevation: f64,
+    },
+    /// On a sphere around the view node's origin, looking at it.
+    Bubble {
+        /// The view node.
+        view_node: i32,
+        /// Position about the view node's y axis, radians.
+        azimuth: f64,
+        /// Height above the view node's xz plane, radians.
+        elevation: f64,
+        /// The sphere's radius, positive.
+        radius: f64,
+    },
+}
+
+/// A camera node's parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CameraSpec {
+    /// The projection.
+    pub projection: CameraProjection,
+    /// The near distance along the viewing direction (positive for a
+    /// perspective camera), less than `far`.
+    pub near: f64,
+    /// The far distance along the viewing direction.
+    pub far: f64,
+    /// The zoom, positive: 2 shows half the width and height.
+    pub zoom: f64,
+    /// How the camera's frame is set.
+    pub lookat: CameraLookat,
+}
+
+/// The Kochanek-Bartels shape parameters of one key, each in [-1, 1];
+/// all zero is the Catmull-Rom spline.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct TcbSpec {
+    /// 1 flattens the curve at the key, -1 slackens it.
+    pub tension: f64,
+    /// 0 keeps the velocity continuous; -1 makes a corner.
+    pub continuity: f64,
+    /// +1 follows the previous chord, -1 the next one.
+    pub bias: f64,
+}
+
+/// One key of a JOINT's DOF track.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DofKey {
+    /// The key time, seconds of animation time.
+    pub time: f64,
+    /// The DOF at `time`.
+    pub value: f64,
+    /// How the curve passes through the key.
+    #[serde(default)]
+    pub tcb: TcbSpec,
+}
+
+/// One key of a FREE node's transform track.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FreeKey {
+    /// The key time, seconds of animation time.
+    pub time: f64,
+    /// The variable transform at `time` (translation, rotation and, for a
+    /// scalable FREE, scale along the node's axes).
+    pub transform: Transform3,
+    /// How the curve passes through the key.
+    #[serde(default)]
+    pub tcb: TcbSpec,
+}
+
+/// A keyframe track of one node; keys in increasing time order.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KeyframeTrack {
+    /// The DOF of a JOINT node.
+    Dof {
+        /// At least one key.
+        keys: Vec<DofKey>,
+    },
+    /// The variable transform of a FREE node.
+    Free {
+        /// At least one key.
+        keys: Vec<FreeKey>,
+    },
+    /// No track: removes the node's track.
+    None,
+}
+
+/// A node's transient value.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TransientSpec {
+    /// A JOINT's transient DOF.
+    Dof(f64),
+    /// A FREE node's transient variable transform.
+    Transform(Transform3),
+}
+
+/// A node branch posted to a workstation.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PostedNode {
+    /// The branch's root node.
+    pub node: i32,
+    /// Its display priority, in [0, 1], shared with posted structures.
+    pub priority: f32,
+}

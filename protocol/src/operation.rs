@@ -7,7 +7,7 @@ use crate::attributes::{
     ReturnedValues, TableKind, TextPath, TextPrecision, VerticalAlignment,
 };
 use crate::input::{EchoSwitch, OperatingMode, PickStatus, PickStep};
-use crate::node::{NodeKindSpec, Transform3};
+use crate::node::{CameraSpec, NodeKindSpec, Transform3};
 use crate::plus::{
     CullingMode, CurveApproximation, DepthCueRepresentation, DistinguishingMode, FacetData,
     FillAreaSetData, LightSource, PolylineShadingMethod, ReflectanceEquation,
@@ -1290,6 +1290,131 @@ pub enum Operation {
         /// Node identifier.
         id: i32,
     },
+    /// Create a terminal node under `father` that shares the typed datum
+    /// (FIGURE structure network, LIGHT index or terminal bytes) of the
+    /// terminal node `shared`, placed on its own by `initial`.
+    NodeShare {
+        /// Node identifier chosen by the application (not 0, not in use).
+        id: i32,
+        /// The father node; not a terminal node.
+        father: i32,
+        /// The node's name: empty for none, otherwise unique.
+        name: String,
+        /// A terminal node whose datum the new node shares.
+        shared: i32,
+        /// The constant initial transform, `father_from_node`.
+        initial: Transform3,
+    },
+    /// Give a FREE node a transient variable transform beside its current
+    /// one.
+    NodeTransientSetFree {
+        /// A FREE node.
+        id: i32,
+        /// The transient variable transform (rigid unless the node may
+        /// scale).
+        transform: Transform3,
+    },
+    /// Set a CAMERA node's projection and lookat mode.
+    NodeSetCamera {
+        /// A CAMERA node.
+        id: i32,
+        /// Its parameters.
+        camera: CameraSpec,
+    },
+    /// End a memorisation step: every JOINT and FREE node's value becomes
+    /// its previous one (its two previous values are kept).
+    NodeEndStep,
+    /// Reply [`crate::Reply::NodeState`]: the node's transforms, transient
+    /// value, dock, sharing, camera and memorised values.
+    InquireNodeState {
+        /// Node identifier.
+        id: i32,
+    },
+    /// Reply [`crate::Reply::NodeDerivatives`]: a JOINT's first and second
+    /// DOF derivatives by finite differences over its memorised values.
+    InquireNodeDerivatives {
+        /// A JOINT node.
+        id: i32,
+        /// The time one memorisation step stands for, positive.
+        time_step: f64,
+    },
+    /// Set (or, with [`crate::KeyframeTrack::None`], remove) a node's
+    /// keyframe track.
+    NodeKeyframesSet {
+        /// A JOINT (DOF track) or FREE (transform track) node.
+        id: i32,
+        /// The track.
+        track: crate::KeyframeTrack,
+    },
+    /// Play the keyframe tracks from the current animation time at `rate`
+    /// animation seconds per second (0 pauses), looping over the tracks'
+    /// time range if `looped`. The server applies the poses as time passes
+    /// and sends [`crate::Event::NodesChanged`].
+    NodePlay {
+        /// Animation seconds per wall-clock second, finite.
+        rate: f64,
+        /// Whether to loop over the tracks' time range.
+        looped: bool,
+    },
+    /// Set the animation time and apply every track's pose at it now
+    /// (playing goes on from there).
+    NodeSeek {
+        /// Animation time, seconds, finite.
+        time: f64,
+    },
+    /// Reply [`crate::Reply::NodeAnimation`]: the animation time, rate and
+    /// tracks' time range.
+    InquireNodeAnimation,
+    /// Start or stop receiving [`crate::Event::NodesChanged`] for nodes
+    /// changed by other sessions and by playback.
+    SubscribeNodeEvents {
+        /// Whether to receive them.
+        enabled: bool,
+    },
+    /// Post a node branch to a workstation: every FIGURE node in it
+    /// displays its structure network in the node's frame, and every LIGHT
+    /// node places its light source entry.
+    PostNode {
+        /// Workstation identifier.
+        workstation: i32,
+        /// The branch's root node.
+        node: i32,
+        /// Display priority in [0, 1], shared with posted structures.
+        priority: f32,
+    },
+    /// Remove a node branch from a workstation.
+    UnpostNode {
+        /// Workstation identifier.
+        workstation: i32,
+        /// A posted branch root.
+        node: i32,
+    },
+    /// Reply [`crate::Reply::PostedNodes`]: the workstation's posted node
+    /// branches in priority order.
+    InquirePostedNodes {
+        /// Workstation identifier.
+        workstation: i32,
+    },
+    /// Whether a workstation shows the transient state of posted figures
+    /// beside their current state, and in which colour.
+    SetNodeTransientDisplay {
+        /// Workstation identifier.
+        workstation: i32,
+        /// Whether transient states are shown.
+        show: bool,
+        /// The colour every primitive of a transient state is drawn in.
+        colour: [f32; 3],
+    },
+    /// Bind a workstation view to a CAMERA node (or unbind it): the view's
+    /// orientation and mapping then follow the camera.
+    SetViewCamera {
+        /// Workstation identifier.
+        workstation: i32,
+        /// View index (not 0).
+        view_index: i32,
+        /// The CAMERA node, or none to unbind.
+        camera: Option<i32>,
+    },
 }
 
 impl Operation {
@@ -1492,6 +1617,22 @@ impl Operation {
             Self::InquireNodeGlobalTransform { .. } => "inquire_node_global_transform",
             Self::NodeSolveIk { .. } => "node_solve_ik",
             Self::InquireNode { .. } => "inquire_node",
+            Self::NodeShare { .. } => "node_share",
+            Self::NodeTransientSetFree { .. } => "node_transient_set_free",
+            Self::NodeSetCamera { .. } => "node_set_camera",
+            Self::NodeEndStep => "node_end_step",
+            Self::InquireNodeState { .. } => "inquire_node_state",
+            Self::InquireNodeDerivatives { .. } => "inquire_node_derivatives",
+            Self::NodeKeyframesSet { .. } => "node_keyframes_set",
+            Self::NodePlay { .. } => "node_play",
+            Self::NodeSeek { .. } => "node_seek",
+            Self::InquireNodeAnimation => "inquire_node_animation",
+            Self::SubscribeNodeEvents { .. } => "subscribe_node_events",
+            Self::PostNode { .. } => "post_node",
+            Self::UnpostNode { .. } => "unpost_node",
+            Self::InquirePostedNodes { .. } => "inquire_posted_nodes",
+            Self::SetNodeTransientDisplay { .. } => "set_node_transient_display",
+            Self::SetViewCamera { .. } => "set_view_camera",
         }
     }
 
@@ -1538,6 +1679,10 @@ impl Operation {
                 | Self::InquireNodeGlobalTransform { .. }
                 | Self::NodeSolveIk { .. }
                 | Self::InquireNode { .. }
+                | Self::InquireNodeState { .. }
+                | Self::InquireNodeDerivatives { .. }
+                | Self::InquireNodeAnimation
+                | Self::InquirePostedNodes { .. }
         )
     }
 

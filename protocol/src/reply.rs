@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::attributes::{Representation, TableKind};
 use crate::input::{EchoSwitch, OperatingMode, PickStatus, PickStep};
-use crate::node::{NodeKindSpec, Transform3};
+use crate::node::{CameraSpec, NodeKindSpec, PostedNode, Transform3, TransientSpec};
 use crate::operation::{ImageFormat, Operation};
 use crate::plus::{DepthCueRepresentation, LightSource};
 use crate::structure::{
@@ -236,6 +236,54 @@ pub enum Reply {
         kind: NodeKindSpec,
         /// The current DOF of a JOINT; none for other types.
         dof: Option<f64>,
+    },
+    /// A node's transforms and state beyond [`Reply::Node`].
+    NodeState {
+        /// The constant initial transform, `father_from_node`.
+        initial: Transform3,
+        /// The current variable transform after the initial one: a JOINT's
+        /// motion at its DOF, a FREE's or CAMERA's variable transform; none
+        /// for other types.
+        variable: Option<Transform3>,
+        /// The transient value the node holds, if any.
+        transient: Option<TransientSpec>,
+        /// The dock of the node's hierarchy, if it has one.
+        dock: Option<i32>,
+        /// The terminal nodes sharing this node's datum (itself among
+        /// them), in creation order; empty for skeleton nodes.
+        sharing: Vec<i32>,
+        /// A CAMERA node's parameters, once set.
+        camera: Option<CameraSpec>,
+        /// A JOINT's DOF now, one and two memorisation steps back.
+        dof_history: Option<[f64; 3]>,
+        /// Whether the node has a keyframe track.
+        has_track: bool,
+    },
+    /// A JOINT's DOF derivatives by finite differences.
+    NodeDerivatives {
+        /// First derivative (per unit time).
+        first: f64,
+        /// Second derivative.
+        second: f64,
+    },
+    /// The keyframe animation's state.
+    NodeAnimation {
+        /// The animation time now, seconds.
+        time: f64,
+        /// Animation seconds per wall-clock second (0 when paused).
+        rate: f64,
+        /// Whether it loops over the tracks' time range.
+        looped: bool,
+        /// The earliest and latest key time of every track; none without
+        /// tracks.
+        range: Option<[f64; 2]>,
+        /// The nodes with a track, ascending.
+        tracks: Vec<i32>,
+    },
+    /// The node branches posted to a workstation, in priority order.
+    PostedNodes {
+        /// The posted branches.
+        nodes: Vec<PostedNode>,
     },
 }
 

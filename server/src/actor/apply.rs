@@ -239,7 +239,23 @@ impl Actor {
             | Operation::NodeRelativeTransform { .. }
             | Operation::InquireNodeGlobalTransform { .. }
             | Operation::NodeSolveIk { .. }
-            | Operation::InquireNode { .. }) => self.apply_node(op),
+            | Operation::InquireNode { .. }
+            | Operation::NodeShare { .. }
+            | Operation::NodeTransientSetFree { .. }
+            | Operation::NodeSetCamera { .. }
+            | Operation::NodeEndStep
+            | Operation::InquireNodeState { .. }
+            | Operation::InquireNodeDerivatives { .. }
+            | Operation::NodeKeyframesSet { .. }
+            | Operation::NodePlay { .. }
+            | Operation::NodeSeek { .. }
+            | Operation::InquireNodeAnimation
+            | Operation::SubscribeNodeEvents { .. }) => self.apply_node(session, op),
+            op @ (Operation::PostNode { .. }
+            | Operation::UnpostNode { .. }
+            | Operation::InquirePostedNodes { .. }
+            | Operation::SetNodeTransientDisplay { .. }
+            | Operation::SetViewCamera { .. }) => self.apply_node(session, op),
         }
     }
 

@@ -25,10 +25,12 @@ use std::collections::HashMap;
 use std::sync::Arc;
 
 use glam::DMat4;
-use phigs_protocol::{ErrorCode, NodeKindSpec, Operation, Reply, Transform3, WORLD_NODE};
+use phigs_protocol::{
+    CameraSpec, ErrorCode, NodeKindSpec, Operation, Reply, Transform3, WORLD_NODE,
+};
 
 use super::apply::{bad_argument, Failure, Outcome};
-use super::Actor;
+use super::{Actor, SessionId};
 use crate::hierarchy::ik::{IkError, IkOptions, IkSolver, IkTarget};
 use crate::hierarchy::{Dit, Hierarchy, HierarchyError, JointKind, NodeId, NodeKind};
 
@@ -38,9 +40,11 @@ pub(super) const MAX_IK_ITERATIONS: u32 = 10_000;
 /// The hierarchy and the application's identifiers of its nodes.
 #[derive(Debug)]
 pub(super) struct Nodes {
-    hierarchy: Hierarchy,
-    by_id: HashMap<i32, NodeId>,
-    ids: HashMap<NodeId, i32>,
+    pub(super) hierarchy: Hierarchy,
+    pub(super) by_id: HashMap<i32, NodeId>,
+    pub(super) ids: HashMap<NodeId, i32>,
+    /// The parameters `node_set_camera` gave CAMERA nodes.
+    pub(super) cameras: HashMap<NodeId, CameraSpec>,
 }
 
 impl Default for Nodes {
@@ -49,13 +53,14 @@ impl Default for Nodes {
             hierarchy: Hierarchy::new(),
             by_id: HashMap::from([(WORLD_NODE, NodeId::WORLD)]),
             ids: HashMap::from([(NodeId::WORLD, WORLD_NODE)]),
+            cameras: HashMap::new(),
         }
     }
 }
 
 impl Nodes {
     /// The node the application calls `id`.
-    fn node(&self, id: i32) -> Result<NodeId, Failure> {
+    pub(super) fn node(&self, id: i32) -> Result<NodeId, Failure> {
         self.by_id
             .get(&id)
             .copied()
@@ -78,7 +83,12 @@ impl Nodes {
 
 impl Actor {
     /// Applies a node operation.
-    pub(super) fn apply_node(&mut self, op: Operation) -> Result<Outcome, Failure> {
+    pub(super) fn apply_node(
+        &mut self,
+        session: SessionId,
+        op: Operation,
+    ) -> Result<Outcome, Failure> {
+        let _ = session;
         let nodes = &mut self.nodes;
         match op {
             Operation::NodeCreate {
