@@ -227,6 +227,8 @@ impl ErrorCode {
     pub const DOCK_CONFLICT: Self = Self(9111);
     /// Phigs: no JOINT moves the end node of an inverse-kinematics solve.
     pub const NO_JOINTS: Self = Self(9112);
+    /// Phigs: the node is not a CAMERA node.
+    pub const NOT_A_CAMERA: Self = Self(9113);
 }
 
 impl std::fmt::Display for ErrorCode {
