@@ -1,12 +1,13 @@
 //! The blocking client with a PHIGS-style API: one method per PHIGS
 //! function, named after it (`set_edit_mode`, `delete_element_range`,
 //! `set_polyline_representation`). The methods of the functions added
-//! with structure editing, archiving, attributes, workstation tables and
-//! the data hierarchy live in the submodules, one per subject.
+//! with structure editing, archiving, attributes, workstation tables, the
+//! data hierarchy and its display live in the submodules, one per subject.
 
 mod archive;
 mod attributes;
 mod input;
+mod node_display;
 mod nodes;
 mod plus;
 mod structures;
@@ -18,7 +19,7 @@ use phigs_protocol::{
 };
 use tokio::runtime::Runtime;
 
-pub use nodes::{IkOutcome, NodeInfo};
+pub use nodes::{IkOutcome, NodeAnimation, NodeDerivatives, NodeInfo, NodeState};
 
 use crate::addr::ServerAddr;
 use crate::client::{Answer, Client, ClientOptions};

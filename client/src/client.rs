@@ -200,6 +200,18 @@ impl Client {
         std::mem::take(&mut self.events)
     }
 
+    /// The oldest event received and not yet handed out; without one,
+    /// flushes and reads until the server sends an event (answers read
+    /// meanwhile are kept for [`Client::sync`] and [`Client::take_answers`]).
+    /// Waits for as long as the server sends none.
+    pub async fn next_event(&mut self) -> Result<Event, ClientError> {
+        self.flush().await?;
+        while self.events.is_empty() {
+            self.receive().await?;
+        }
+        Ok(self.events.remove(0))
+    }
+
     /// Answers received and not yet handed out, oldest first.
     pub fn take_answers(&mut self) -> Vec<Answer> {
         let mut answers = std::mem::take(&mut self.answers);

@@ -10,10 +10,14 @@
 //! - [`util`]: the PHIGS utility functions, pure maths: building and
 //!   composing transformation matrices, evaluating view orientation and
 //!   view mapping matrices.
+//! - `urdf_import` (with the `embedded` feature): a URDF robot as the
+//!   `node_create` operations that build it, as `phigs node import-urdf`
+//!   sends them.
 //!
-//! The client library never links the server: it speaks the protocol over
-//! TCP, a Unix socket or any byte stream (the `phigs` binary's embedded mode
-//! hands it an in-process stream).
+//! The client speaks the protocol over TCP, a Unix socket or any byte
+//! stream (the `phigs` binary's embedded mode hands it an in-process
+//! stream); only the `embedded` feature's URDF translation links server
+//! code, and it runs on the client's side.
 
 /// A closure that takes the expected reply apart:
 /// `pick!(Reply::EditMode { mode } => mode)` gives `Some(mode)` for that
@@ -33,10 +37,14 @@ mod client;
 mod error;
 mod inquiry;
 pub mod script;
+#[cfg(feature = "embedded")]
+pub mod urdf_import;
 pub mod util;
 
 pub use addr::ServerAddr;
-pub use blocking::{BlockingClient, IkOutcome, NodeInfo};
+pub use blocking::{
+    BlockingClient, IkOutcome, NodeAnimation, NodeDerivatives, NodeInfo, NodeState,
+};
 pub use client::{Answer, Client, ClientOptions};
 pub use error::ClientError;
 pub use inquiry::{

@@ -20,12 +20,16 @@ use phigs_client::protocol::{
     ReturnedValues, SearchDirection, ServerMessage, TableKind, TextBundle, TextPath, TextPrecision,
     VerticalAlignment, ViewRepresentation, VisualState, PROTOCOL_VERSION,
 };
+use phigs_client::protocol::{
+    CameraLookat, CameraProjection, CameraSpec, DofKey, Event, KeyframeTrack, PostedNode, TcbSpec,
+    Transform3, TransientSpec,
+};
 use phigs_client::util::{
     evaluate_view_mapping_matrix3, evaluate_view_orientation_matrix3, ProjectionType, ViewMapping3,
 };
 use phigs_client::{
-    BlockingClient, Client, ClientError, ClientOptions, DisplayUpdateState, ViewTableEntry,
-    WorkstationTransformation3,
+    BlockingClient, Client, ClientError, ClientOptions, DisplayUpdateState, NodeAnimation,
+    NodeDerivatives, NodeState, ViewTableEntry, WorkstationTransformation3,
 };
 use tokio::io::{AsyncReadExt, AsyncWriteExt, BufReader, DuplexStream};
 
@@ -51,6 +55,14 @@ impl Peer {
 fn connect(
     answer: impl Fn(&Operation) -> Result<Reply, PhigsError> + Send + 'static,
 ) -> (BlockingClient, Peer) {
+    connect_with_events(Vec::new(), answer)
+}
+
+/// As [`connect`], the stand-in sending `events` right after the handshake.
+fn connect_with_events(
+    events: Vec<Event>,
+    answer: impl Fn(&Operation) -> Result<Reply, PhigsError> + Send + 'static,
+) -> (BlockingClient, Peer) {
     let (client_end, server_end) = tokio::io::duplex(1 << 20);
     let (record, received) = mpsc::channel();
     std::thread::spawn(move || {
@@ -58,7 +70,12 @@ fn connect(
             .enable_all()
             .build()
             .unwrap();
-        runtime.block_on(stand_in_server(server_end, record, Box::new(answer)));
+        runtime.block_on(stand_in_server(
+            server_end,
+            events,
+            record,
+            Box::new(answer),
+        ));
     });
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -75,6 +92,7 @@ fn connect(
 
 async fn stand_in_server(
     stream: DuplexStream,
+    events: Vec<Event>,
     record: mpsc::Sender<Operation>,
     answer: Box<Answerer>,
 ) {
@@ -91,6 +109,11 @@ async fn stand_in_server(
         limits: Limits::default(),
     });
     write_message(&mut writer, &welcome).await.unwrap();
+    for event in events {
+        write_message(&mut writer, &ServerMessage::Event(event))
+            .await
+            .unwrap();
+    }
     while let Ok(Some(ClientMessage::Batch(batch))) = read_message(&mut reader, MAX).await {
         for (seq, op) in (batch.first_seq..).zip(batch.ops) {
             let outcome = match &op {
@@ -959,6 +982,236 @@ fn a_refused_inquiry_is_the_servers_error() {
         }
         other => panic!("{other:?}"),
     }
+}
+
+/// The camera of the node tests: perspective, looking at node 2.
+fn camera_spec() -> CameraSpec {
+    CameraSpec {
+        projection: CameraProjection::Perspective {
+            field_of_view: 0.8,
+            aspect: 1.0,
+        },
+        near: 0.5,
+        far: 20.0,
+        zoom: 1.0,
+        lookat: CameraLookat::To {
+            view_node: 2,
+            up: [0.0, 1.0, 0.0],
+        },
+    }
+}
+
+#[test]
+fn node_functions_send_their_operations() {
+    let (mut phigs, peer) = connect(no_inquiries);
+    let track = KeyframeTrack::Dof {
+        keys: vec![DofKey {
+            time: 1.0,
+            value: 0.5,
+            tcb: TcbSpec::default(),
+        }],
+    };
+    let shift = Transform3::translation(1.0, 0.0, 0.0);
+    phigs.node_share(5, 1, "leg2", 4, shift).unwrap();
+    phigs.node_transient_set_free(3, shift).unwrap();
+    phigs.node_set_camera(6, camera_spec()).unwrap();
+    phigs.node_end_step().unwrap();
+    phigs.node_keyframes_set(1, track.clone()).unwrap();
+    phigs.node_play(2.0, true).unwrap();
+    phigs.node_seek(0.5).unwrap();
+    phigs.subscribe_node_events(true).unwrap();
+    phigs.post_node(1, 5, 0.5).unwrap();
+    phigs.unpost_node(1, 5).unwrap();
+    phigs
+        .set_node_transient_display(1, false, [0.0, 1.0, 0.0])
+        .unwrap();
+    phigs.set_view_camera(1, 2, Some(6)).unwrap();
+    phigs.set_view_camera(1, 2, None).unwrap();
+    assert_eq!(
+        peer.sent(&mut phigs),
+        [
+            Operation::NodeShare {
+                id: 5,
+                father: 1,
+                name: "leg2".to_owned(),
+                shared: 4,
+                initial: shift,
+            },
+            Operation::NodeTransientSetFree {
+                id: 3,
+                transform: shift
+            },
+            Operation::NodeSetCamera {
+                id: 6,
+                camera: camera_spec()
+            },
+            Operation::NodeEndStep,
+            Operation::NodeKeyframesSet { id: 1, track },
+            Operation::NodePlay {
+                rate: 2.0,
+                looped: true
+            },
+            Operation::NodeSeek { time: 0.5 },
+            Operation::SubscribeNodeEvents { enabled: true },
+            Operation::PostNode {
+                workstation: 1,
+                node: 5,
+                priority: 0.5
+            },
+            Operation::UnpostNode {
+                workstation: 1,
+                node: 5
+            },
+            Operation::SetNodeTransientDisplay {
+                workstation: 1,
+                show: false,
+                colour: [0.0, 1.0, 0.0]
+            },
+            Operation::SetViewCamera {
+                workstation: 1,
+                view_index: 2,
+                camera: Some(6)
+            },
+            Operation::SetViewCamera {
+                workstation: 1,
+                view_index: 2,
+                camera: None
+            },
+        ]
+    );
+}
+
+#[test]
+fn node_inquiries_decode_their_replies() {
+    let (mut phigs, peer) = connect(|op| {
+        Ok(match op {
+            Operation::InquireNodeState { id: 6 } => Reply::NodeState {
+                initial: Transform3::translation(0.0, 0.0, 5.0),
+                variable: Some(Transform3::IDENTITY),
+                transient: None,
+                dock: Some(1),
+                sharing: vec![6],
+                camera: Some(camera_spec()),
+                dof_history: None,
+                has_track: false,
+            },
+            Operation::InquireNodeState { id: 1 } => Reply::NodeState {
+                initial: Transform3::IDENTITY,
+                variable: Some(Transform3::IDENTITY),
+                transient: Some(TransientSpec::Dof(0.25)),
+                dock: None,
+                sharing: vec![],
+                camera: None,
+                dof_history: Some([0.5, 0.25, 0.0]),
+                has_track: true,
+            },
+            Operation::InquireNodeDerivatives { id: 1, .. } => Reply::NodeDerivatives {
+                first: 0.5,
+                second: 0.0,
+            },
+            Operation::InquireNodeAnimation => Reply::NodeAnimation {
+                time: 1.5,
+                rate: 0.0,
+                looped: false,
+                range: Some([0.0, 2.0]),
+                tracks: vec![1, 3],
+            },
+            Operation::InquirePostedNodes { workstation: 1 } => Reply::PostedNodes {
+                nodes: vec![PostedNode {
+                    node: 5,
+                    priority: 0.5,
+                }],
+            },
+            other => panic!("unexpected inquiry {other:?}"),
+        })
+    });
+    assert_eq!(
+        phigs.inquire_node_state(6).unwrap(),
+        NodeState {
+            initial: Transform3::translation(0.0, 0.0, 5.0),
+            variable: Some(Transform3::IDENTITY),
+            transient: None,
+            dock: Some(1),
+            sharing: vec![6],
+            camera: Some(camera_spec()),
+            dof_history: None,
+            has_track: false,
+        }
+    );
+    let joint = phigs.inquire_node_state(1).unwrap();
+    assert_eq!(joint.transient, Some(TransientSpec::Dof(0.25)));
+    assert_eq!(joint.dof_history, Some([0.5, 0.25, 0.0]));
+    assert!(joint.has_track);
+    assert_eq!(
+        phigs.inquire_node_derivatives(1, 0.5).unwrap(),
+        NodeDerivatives {
+            first: 0.5,
+            second: 0.0
+        }
+    );
+    assert_eq!(
+        phigs.inquire_node_animation().unwrap(),
+        NodeAnimation {
+            time: 1.5,
+            rate: 0.0,
+            looped: false,
+            range: Some([0.0, 2.0]),
+            tracks: vec![1, 3],
+        }
+    );
+    assert_eq!(
+        phigs.inquire_posted_nodes(1).unwrap(),
+        [PostedNode {
+            node: 5,
+            priority: 0.5
+        }]
+    );
+    assert_eq!(
+        peer.sent(&mut phigs),
+        [
+            Operation::InquireNodeState { id: 6 },
+            Operation::InquireNodeState { id: 1 },
+            Operation::InquireNodeDerivatives {
+                id: 1,
+                time_step: 0.5
+            },
+            Operation::InquireNodeAnimation,
+            Operation::InquirePostedNodes { workstation: 1 },
+        ]
+    );
+}
+
+#[test]
+fn a_reply_of_another_kind_to_a_node_inquiry_is_unexpected() {
+    let (mut phigs, _peer) = connect(|_| Ok(Reply::Synced));
+    match phigs.inquire_node_animation() {
+        Err(ClientError::UnexpectedReply(function)) => {
+            assert_eq!(function, "inquire_node_animation");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn node_events_are_waited_for_or_taken() {
+    let edited = Event::NodesChanged {
+        by: Some(2),
+        nodes: vec![1, 3],
+    };
+    let played = Event::NodesChanged {
+        by: None,
+        nodes: vec![4],
+    };
+    let (mut phigs, _peer) =
+        connect_with_events(vec![edited.clone(), played.clone()], no_inquiries);
+    phigs.subscribe_node_events(true).unwrap();
+    // Nothing has been read yet: next_event reads until the first event.
+    assert_eq!(phigs.next_event().unwrap(), edited);
+    // The second comes in with the sync, which reads everything before
+    // its reply.
+    assert_eq!(phigs.sync().unwrap(), vec![]);
+    assert_eq!(phigs.take_events(), [played]);
+    assert_eq!(phigs.take_events(), []);
 }
 
 /// A blocking client of a real server started in process, CPU renderer.

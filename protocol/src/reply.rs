@@ -14,6 +14,9 @@ use crate::viewing::{DeferralMode, Limits3, ModificationMode, ViewRepresentation
 
 /// The answer to an operation that expects one
 /// ([`crate::Operation::expects_reply`]).
+// A node state with its transforms and camera is some 560 bytes; replies
+// are built once and moved into a frame encoder, as `ServerMessage`s are.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Reply {

@@ -23,12 +23,15 @@ use phigs_protocol::{
     ViewRepresentation, VisualState, WorkstationType,
 };
 use phigs_protocol::{
+    CameraLookat, CameraProjection, CameraSpec, DofKey, FreeKey, KeyframeTrack, NodeKindSpec,
+    PostedNode, TcbSpec, Transform3, TransientSpec,
+};
+use phigs_protocol::{
     CullingMode, CurveApproximation, DepthCueMode, DepthCueRepresentation, DistinguishingMode,
     FacetData, FillAreaSetData, LightSource, PolylineShadingMethod, ReflectanceEquation,
     ReflectanceProperties, ShadingMethod, SurfaceApproximation, VertexData,
 };
 use phigs_protocol::{EchoSwitch, OperatingMode, PickStatus, PickStep};
-use phigs_protocol::{NodeKindSpec, Transform3};
 
 /// Bytes from whitespace-separated hex (`"01 00 0a00"`).
 fn hex(s: &str) -> Vec<u8> {
@@ -267,6 +270,22 @@ fn operation_index(op: &Operation) -> u32 {
         Operation::InquireNodeGlobalTransform { .. } => 181,
         Operation::NodeSolveIk { .. } => 182,
         Operation::InquireNode { .. } => 183,
+        Operation::NodeShare { .. } => 184,
+        Operation::NodeTransientSetFree { .. } => 185,
+        Operation::NodeSetCamera { .. } => 186,
+        Operation::NodeEndStep => 187,
+        Operation::InquireNodeState { .. } => 188,
+        Operation::InquireNodeDerivatives { .. } => 189,
+        Operation::NodeKeyframesSet { .. } => 190,
+        Operation::NodePlay { .. } => 191,
+        Operation::NodeSeek { .. } => 192,
+        Operation::InquireNodeAnimation => 193,
+        Operation::SubscribeNodeEvents { .. } => 194,
+        Operation::PostNode { .. } => 195,
+        Operation::UnpostNode { .. } => 196,
+        Operation::InquirePostedNodes { .. } => 197,
+        Operation::SetNodeTransientDisplay { .. } => 198,
+        Operation::SetViewCamera { .. } => 199,
     }
 }
 
@@ -283,6 +302,13 @@ const IDENTITY64_HEX: &str = "000000000000f03f 0000000000000000 0000000000000000
                               0000000000000000 000000000000f03f 0000000000000000 0000000000000000
                               0000000000000000 0000000000000000 000000000000f03f 0000000000000000
                               0000000000000000 0000000000000000 0000000000000000 000000000000f03f";
+
+/// `Transform3::translation(1.0, 0.0, 0.0)`: the identity with 1.0 ending
+/// the first row.
+const TRANSLATION_X64_HEX: &str = "000000000000f03f 0000000000000000 0000000000000000 000000000000f03f
+                                   0000000000000000 000000000000f03f 0000000000000000 0000000000000000
+                                   0000000000000000 0000000000000000 000000000000f03f 0000000000000000
+                                   0000000000000000 0000000000000000 0000000000000000 000000000000f03f";
 
 /// One example of every operation with its hand-derived encoding.
 fn every_operation() -> Vec<(Operation, Vec<u8>)> {
@@ -1570,7 +1596,288 @@ fn every_operation() -> Vec<(Operation, Vec<u8>)> {
                  01 64000000"),
         ),
         (Operation::InquireNode { id: 2 }, hex("b7000000 02000000")),
+        (
+            Operation::NodeShare {
+                id: 5,
+                father: 1,
+                name: "leg2".into(),
+                shared: 4,
+                initial: Transform3::translation(1.0, 0.0, 0.0),
+            },
+            // index 184, id 5, father 1, name "leg2" (6c 65 67 32), shared 4,
+            // then the initial transform with 1.0 ending the first row
+            [
+                hex("b8000000 05000000 01000000"),
+                string("leg2"),
+                hex("04000000"),
+                hex(TRANSLATION_X64_HEX),
+            ]
+            .concat(),
+        ),
+        (
+            Operation::NodeTransientSetFree {
+                id: 3,
+                transform: Transform3::IDENTITY,
+            },
+            [hex("b9000000 03000000"), hex(IDENTITY64_HEX)].concat(),
+        ),
+        (
+            Operation::NodeSetCamera {
+                id: 6,
+                camera: CameraSpec {
+                    projection: CameraProjection::Perspective {
+                        field_of_view: 1.0,
+                        aspect: 2.0,
+                    },
+                    near: 0.5,
+                    far: 10.0,
+                    zoom: 1.0,
+                    lookat: CameraLookat::To {
+                        view_node: 2,
+                        up: [0.0, 1.0, 0.0],
+                    },
+                },
+            },
+            // index 186, id 6; CameraSpec: projection 1 (perspective) with
+            // field_of_view 1.0 and aspect 2.0 (0x4000...), near 0.5
+            // (0x3fe0...), far 10.0 (0x4024...), zoom 1.0, lookat 1 (to):
+            // view_node 2, up (0, 1, 0)
+            annotated_hex(
+                "ba000000 node_set_camera
+                 06000000 id
+                 01000000 perspective
+                 000000000000f03f field_of_view
+                 0000000000000040 aspect
+                 000000000000e03f near
+                 0000000000002440 far
+                 000000000000f03f zoom
+                 01000000 to
+                 02000000 view_node
+                 0000000000000000 000000000000f03f 0000000000000000 up",
+            ),
+        ),
+        (Operation::NodeEndStep, hex("bb000000")),
+        (
+            Operation::InquireNodeState { id: 2 },
+            hex("bc000000 02000000"),
+        ),
+        (
+            Operation::InquireNodeDerivatives {
+                id: 1,
+                time_step: 0.5,
+            },
+            hex("bd000000 01000000 000000000000e03f"),
+        ),
+        (
+            Operation::NodeKeyframesSet {
+                id: 1,
+                track: KeyframeTrack::Dof {
+                    keys: vec![
+                        DofKey {
+                            time: 0.0,
+                            value: 0.5,
+                            tcb: TcbSpec::default(),
+                        },
+                        DofKey {
+                            time: 1.0,
+                            value: -1.0,
+                            tcb: TcbSpec {
+                                tension: 0.5,
+                                continuity: 0.0,
+                                bias: -1.0,
+                            },
+                        },
+                    ],
+                },
+            },
+            // index 190, id 1, KeyframeTrack 0 (dof), two keys, each time,
+            // value, then tension, continuity and bias
+            annotated_hex(
+                "be000000 node_keyframes_set
+                 01000000 id
+                 00000000 dof
+                 0200000000000000 two keys
+                 0000000000000000 time 0
+                 000000000000e03f value 0.5
+                 0000000000000000 0000000000000000 0000000000000000 tcb 0 0 0
+                 000000000000f03f time 1
+                 000000000000f0bf value -1
+                 000000000000e03f 0000000000000000 000000000000f0bf tcb 0.5 0 -1",
+            ),
+        ),
+        (
+            Operation::NodePlay {
+                rate: 2.0,
+                looped: true,
+            },
+            hex("bf000000 0000000000000040 01"),
+        ),
+        (
+            Operation::NodeSeek { time: 1.5 },
+            // 1.5 = 0x3ff8000000000000
+            hex("c0000000 000000000000f83f"),
+        ),
+        (Operation::InquireNodeAnimation, hex("c1000000")),
+        (
+            Operation::SubscribeNodeEvents { enabled: true },
+            hex("c2000000 01"),
+        ),
+        (
+            Operation::PostNode {
+                workstation: 1,
+                node: 2,
+                priority: 0.5,
+            },
+            // the priority is an f32: 0.5 = 0x3f000000
+            hex("c3000000 01000000 02000000 0000003f"),
+        ),
+        (
+            Operation::UnpostNode {
+                workstation: 1,
+                node: 2,
+            },
+            hex("c4000000 01000000 02000000"),
+        ),
+        (
+            Operation::InquirePostedNodes { workstation: 1 },
+            hex("c5000000 01000000"),
+        ),
+        (
+            Operation::SetNodeTransientDisplay {
+                workstation: 1,
+                show: true,
+                colour: [1.0, 0.5, 0.0],
+            },
+            // show true (one byte), then the colour as three f32s
+            hex("c6000000 01000000 01 0000803f 0000003f 00000000"),
+        ),
+        (
+            Operation::SetViewCamera {
+                workstation: 1,
+                view_index: 2,
+                camera: Some(6),
+            },
+            // camera Some (tag 01) 6
+            hex("c7000000 01000000 02000000 01 06000000"),
+        ),
     ]
+}
+
+/// The camera, keyframe and transient types of operations 184-199: each
+/// enum is its u32 variant index, then its fields.
+#[test]
+fn camera_keyframe_and_transient_types_encode_as_index_then_fields() {
+    let projections = [
+        (
+            CameraProjection::Parallel {
+                window: [-1.0, 1.0, -0.5, 0.5],
+            },
+            hex("00000000 000000000000f0bf 000000000000f03f 000000000000e0bf 000000000000e03f"),
+        ),
+        (
+            CameraProjection::Perspective {
+                field_of_view: 0.5,
+                aspect: 1.0,
+            },
+            hex("01000000 000000000000e03f 000000000000f03f"),
+        ),
+    ];
+    for (projection, expected) in &projections {
+        assert_bytes(projection, expected);
+        assert_eq!(
+            &codec::decode::<CameraProjection>(expected).unwrap(),
+            projection
+        );
+    }
+    let lookats = [
+        (CameraLookat::Default, hex("00000000")),
+        (
+            CameraLookat::To {
+                view_node: 3,
+                up: [0.0, 0.0, 1.0],
+            },
+            hex("01000000 03000000 0000000000000000 0000000000000000 000000000000f03f"),
+        ),
+        (
+            CameraLookat::From {
+                view_node: 3,
+                azimuth: 0.5,
+                elevation: -0.5,
+            },
+            hex("02000000 03000000 000000000000e03f 000000000000e0bf"),
+        ),
+        (
+            CameraLookat::Bubble {
+                view_node: 3,
+                azimuth: 0.0,
+                elevation: 0.5,
+                radius: 4.0,
+            },
+            // radius 4.0 = 0x4010000000000000
+            hex("03000000 03000000 0000000000000000 000000000000e03f 0000000000001040"),
+        ),
+    ];
+    for (lookat, expected) in &lookats {
+        assert_bytes(lookat, expected);
+        assert_eq!(&codec::decode::<CameraLookat>(expected).unwrap(), lookat);
+    }
+    let tracks = [
+        (
+            KeyframeTrack::Free {
+                keys: vec![FreeKey {
+                    time: 2.0,
+                    transform: Transform3::IDENTITY,
+                    tcb: TcbSpec {
+                        tension: 0.0,
+                        continuity: -1.0,
+                        bias: 0.0,
+                    },
+                }],
+            },
+            // 1 (free), one key: time 2.0, the 16 f64s, tension, continuity, bias
+            [
+                hex("01000000 0100000000000000 0000000000000040"),
+                hex(IDENTITY64_HEX),
+                hex("0000000000000000 000000000000f0bf 0000000000000000"),
+            ]
+            .concat(),
+        ),
+        (KeyframeTrack::None, hex("02000000")),
+    ];
+    for (track, expected) in &tracks {
+        assert_bytes(track, expected);
+        assert_eq!(&codec::decode::<KeyframeTrack>(expected).unwrap(), track);
+    }
+    // Newtype variants: the index, then the one field.
+    let transients = [
+        (TransientSpec::Dof(-1.0), hex("00000000 000000000000f0bf")),
+        (
+            TransientSpec::Transform(Transform3::IDENTITY),
+            [hex("01000000"), hex(IDENTITY64_HEX)].concat(),
+        ),
+    ];
+    for (transient, expected) in &transients {
+        assert_bytes(transient, expected);
+        assert_eq!(
+            &codec::decode::<TransientSpec>(expected).unwrap(),
+            transient
+        );
+    }
+    // A struct: node i32, priority f32 (0.25 = 0x3e800000).
+    let posted = PostedNode {
+        node: 9,
+        priority: 0.25,
+    };
+    assert_bytes(&posted, &hex("09000000 0000803e"));
+    // An unbound view: camera None is the tag 00 alone.
+    assert_bytes(
+        &Operation::SetViewCamera {
+            workstation: 1,
+            view_index: 2,
+            camera: None,
+        },
+        &hex("c7000000 01000000 02000000 00"),
+    );
 }
 
 /// Each `NodeKindSpec` is its u32 variant index, then its fields.
@@ -1616,7 +1923,7 @@ fn every_operation_has_its_hand_derived_bytes() {
     indices.sort_unstable();
     assert_eq!(
         indices,
-        (0..184).collect::<Vec<_>>(),
+        (0..200).collect::<Vec<_>>(),
         "one example per variant"
     );
     for (op, expected) in &table {
@@ -2336,6 +2643,185 @@ fn every_reply() -> Vec<(ServerMessage, Vec<u8>)> {
             ]
             .concat(),
         ),
+        (
+            ServerMessage::Reply {
+                seq: 30,
+                reply: Reply::NodeState {
+                    initial: Transform3::IDENTITY,
+                    variable: Some(Transform3::translation(0.0, 0.0, 0.5)),
+                    transient: Some(TransientSpec::Dof(0.25)),
+                    dock: None,
+                    sharing: vec![],
+                    camera: None,
+                    dof_history: Some([0.5, 0.25, 0.0]),
+                    has_track: true,
+                },
+            },
+            // Reply 29, a translational JOINT at DOF 0.5: the initial
+            // transform, variable Some (tag 1) with 0.5 ending the third row,
+            // transient Some: TransientSpec 0 (dof) 0.25 (0x3fd0...), dock
+            // None, no sharing nodes, camera None, dof_history Some: the
+            // three f64s, has_track true
+            [
+                hex("00000000 1e00000000000000 1d000000"),
+                hex(IDENTITY64_HEX),
+                annotated_hex(
+                    "01 variable
+                     000000000000f03f 0000000000000000 0000000000000000 0000000000000000
+                     0000000000000000 000000000000f03f 0000000000000000 0000000000000000
+                     0000000000000000 0000000000000000 000000000000f03f 000000000000e03f
+                     0000000000000000 0000000000000000 0000000000000000 000000000000f03f
+                     01 transient
+                     00000000 dof
+                     000000000000d03f 0.25
+                     00 dock
+                     0000000000000000 sharing
+                     00 camera
+                     01 dof_history
+                     000000000000e03f 000000000000d03f 0000000000000000 now and back
+                     01 has_track",
+                ),
+            ]
+            .concat(),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 31,
+                reply: Reply::NodeState {
+                    initial: Transform3::translation(1.0, 0.0, 0.0),
+                    variable: None,
+                    transient: None,
+                    dock: Some(1),
+                    sharing: vec![4, 5],
+                    camera: None,
+                    dof_history: None,
+                    has_track: false,
+                },
+            },
+            // Reply 29, a FIGURE sharing its structure with node 4: variable
+            // and transient None, dock Some 1, sharing [4, 5], camera and
+            // dof_history None, has_track false
+            [
+                hex("00000000 1f00000000000000 1d000000"),
+                hex(TRANSLATION_X64_HEX),
+                hex("00 00 01 01000000 0200000000000000 04000000 05000000 00 00 00"),
+            ]
+            .concat(),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 32,
+                reply: Reply::NodeState {
+                    initial: Transform3::IDENTITY,
+                    variable: Some(Transform3::IDENTITY),
+                    transient: None,
+                    dock: None,
+                    sharing: vec![6],
+                    camera: Some(CameraSpec {
+                        projection: CameraProjection::Parallel {
+                            window: [-1.0, 1.0, -1.0, 1.0],
+                        },
+                        near: -1.0,
+                        far: 1.0,
+                        zoom: 1.0,
+                        lookat: CameraLookat::Default,
+                    }),
+                    dof_history: None,
+                    has_track: false,
+                },
+            },
+            // Reply 29, a CAMERA with the default parameters: camera Some,
+            // CameraProjection 0 (parallel) window -1 1 -1 1, near -1, far 1,
+            // zoom 1, CameraLookat 0 (default)
+            [
+                hex("00000000 2000000000000000 1d000000"),
+                hex(IDENTITY64_HEX),
+                hex("01"),
+                hex(IDENTITY64_HEX),
+                annotated_hex(
+                    "00 transient
+                     00 dock
+                     0100000000000000 06000000 sharing
+                     01 camera
+                     00000000 parallel
+                     000000000000f0bf 000000000000f03f 000000000000f0bf 000000000000f03f window
+                     000000000000f0bf near
+                     000000000000f03f far
+                     000000000000f03f zoom
+                     00000000 default
+                     00 dof_history
+                     00 has_track",
+                ),
+            ]
+            .concat(),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 33,
+                reply: Reply::NodeDerivatives {
+                    first: 0.5,
+                    second: -1.0,
+                },
+            },
+            // Reply 30, seq 33 = 0x21
+            hex("00000000 2100000000000000 1e000000 000000000000e03f 000000000000f0bf"),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 34,
+                reply: Reply::NodeAnimation {
+                    time: 1.5,
+                    rate: 1.0,
+                    looped: false,
+                    range: Some([0.0, 2.0]),
+                    tracks: vec![1, 2],
+                },
+            },
+            // Reply 31: time 1.5, rate 1.0, looped false, range Some 0 2,
+            // tracks [1, 2]
+            hex(
+                "00000000 2200000000000000 1f000000 000000000000f83f 000000000000f03f
+                 00 01 0000000000000000 0000000000000040
+                 0200000000000000 01000000 02000000",
+            ),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 35,
+                reply: Reply::NodeAnimation {
+                    time: 0.0,
+                    rate: 0.0,
+                    looped: true,
+                    range: None,
+                    tracks: vec![],
+                },
+            },
+            // Reply 31 without tracks: range None (tag 00 alone), no tracks
+            hex(
+                "00000000 2300000000000000 1f000000 0000000000000000 0000000000000000
+                 01 00 0000000000000000",
+            ),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 36,
+                reply: Reply::PostedNodes {
+                    nodes: vec![
+                        PostedNode {
+                            node: 1,
+                            priority: 0.5,
+                        },
+                        PostedNode {
+                            node: 7,
+                            priority: 1.0,
+                        },
+                    ],
+                },
+            },
+            // Reply 32: two PostedNodes, each node i32 then priority f32
+            hex("00000000 2400000000000000 20000000 0200000000000000
+                 01000000 0000003f 07000000 0000803f"),
+        ),
     ]
 }
 
@@ -2350,7 +2836,7 @@ fn every_reply_variant() {
         })
         .collect();
     indices.dedup();
-    assert_eq!(indices, (0..29).collect::<Vec<_>>(), "every reply variant");
+    assert_eq!(indices, (0..33).collect::<Vec<_>>(), "every reply variant");
     for (message, expected) in &cases {
         // ServerMessage 0 (reply), the u64 seq, then the Reply index.
         if let ServerMessage::Reply { reply, .. } = message {
@@ -2394,6 +2880,10 @@ fn reply_index(reply: &Reply) -> u32 {
         Reply::NodeTransform { .. } => 26,
         Reply::IkResult { .. } => 27,
         Reply::Node { .. } => 28,
+        Reply::NodeState { .. } => 29,
+        Reply::NodeDerivatives { .. } => 30,
+        Reply::NodeAnimation { .. } => 31,
+        Reply::PostedNodes { .. } => 32,
     }
 }
 
@@ -2615,6 +3105,7 @@ fn error_codes_are_the_documented_numbers() {
         NOT_TRANSIENT = 9110,
         DOCK_CONFLICT = 9111,
         NO_JOINTS = 9112,
+        NOT_A_CAMERA = 9113,
     ];
     // Every constant of error.rs is in the list above.
     let source = include_str!("../src/error.rs");
@@ -2870,4 +3361,31 @@ fn window_workstation_type_and_window_events() {
     let expected = hex("03000000 03000000 07000000");
     assert_bytes(&closed, &expected);
     assert_eq!(codec::decode::<ServerMessage>(&expected).unwrap(), closed);
+}
+
+#[test]
+fn nodes_changed_events() {
+    let edited = ServerMessage::Event(Event::NodesChanged {
+        by: Some(7),
+        nodes: vec![1, 3],
+    });
+    // ServerMessage 3: event, Event 4: nodes_changed, by Some (tag 01) the
+    // u64 session 7, two nodes 1 and 3
+    let expected = annotated_hex(
+        "03000000 event
+         04000000 nodes_changed
+         01 0700000000000000 by
+         0200000000000000 01000000 03000000 nodes",
+    );
+    assert_bytes(&edited, &expected);
+    assert_eq!(codec::decode::<ServerMessage>(&expected).unwrap(), edited);
+
+    let played = ServerMessage::Event(Event::NodesChanged {
+        by: None,
+        nodes: vec![2],
+    });
+    // by None (playback): the tag 00 alone
+    let expected = hex("03000000 04000000 00 0100000000000000 02000000");
+    assert_bytes(&played, &expected);
+    assert_eq!(codec::decode::<ServerMessage>(&expected).unwrap(), played);
 }

@@ -702,3 +702,225 @@ fn node_operations_in_scripts() {
         r#"{"ik_result":{"converged":true,"iterations":4,"position_error":0.0,"orientation_error":0.0}}"#
     );
 }
+
+/// The camera and keyframe examples of `PROTOCOL.md` section 11, as
+/// written there, and what they parse to.
+#[test]
+fn camera_and_keyframe_examples_of_protocol_md_parse() {
+    use phigs_protocol::{
+        CameraLookat, CameraProjection, CameraSpec, DofKey, KeyframeTrack, TcbSpec,
+    };
+    let doc = include_str!("../PROTOCOL.md");
+    let camera = r#"{"node_set_camera": {"id": 6, "camera": {"projection": {"perspective": {"field_of_view": 0.8, "aspect": 1}}, "near": 0.5, "far": 20, "zoom": 1, "lookat": {"to": {"view_node": 2, "up": [0, 1, 0]}}}}}"#;
+    let track = r#"{"node_keyframes_set": {"id": 1, "track": {"dof": {"keys": [{"time": 0, "value": 0}, {"time": 2, "value": 1.5, "tcb": {"tension": 0.5, "continuity": 0, "bias": 0}}]}}}}"#;
+    for example in [camera, track] {
+        assert!(doc.contains(example), "PROTOCOL.md lacks {example}");
+    }
+    assert_eq!(
+        parse(camera),
+        Operation::NodeSetCamera {
+            id: 6,
+            camera: CameraSpec {
+                projection: CameraProjection::Perspective {
+                    field_of_view: 0.8,
+                    aspect: 1.0,
+                },
+                near: 0.5,
+                far: 20.0,
+                zoom: 1.0,
+                lookat: CameraLookat::To {
+                    view_node: 2,
+                    up: [0.0, 1.0, 0.0],
+                },
+            },
+        }
+    );
+    // The first key's tcb is omitted: all 0, the Catmull-Rom spline.
+    assert_eq!(
+        parse(track),
+        Operation::NodeKeyframesSet {
+            id: 1,
+            track: KeyframeTrack::Dof {
+                keys: vec![
+                    DofKey {
+                        time: 0.0,
+                        value: 0.0,
+                        tcb: TcbSpec::default(),
+                    },
+                    DofKey {
+                        time: 2.0,
+                        value: 1.5,
+                        tcb: TcbSpec {
+                            tension: 0.5,
+                            continuity: 0.0,
+                            bias: 0.0,
+                        },
+                    },
+                ],
+            },
+        }
+    );
+    assert_eq!(
+        parse(r#"{"node_keyframes_set": {"id": 1, "track": "none"}}"#),
+        Operation::NodeKeyframesSet {
+            id: 1,
+            track: KeyframeTrack::None,
+        }
+    );
+}
+
+#[test]
+fn camera_lookat_modes_and_free_tracks_in_scripts() {
+    use phigs_protocol::{
+        CameraLookat, CameraProjection, FreeKey, KeyframeTrack, TcbSpec, Transform3,
+    };
+    assert_eq!(
+        parse(
+            r#"{"node_set_camera": {"id": 3, "camera": {
+                "projection": {"parallel": {"window": [-2, 2, -1, 1]}},
+                "near": -1, "far": 1, "zoom": 2, "lookat": "default"}}}"#
+        ),
+        Operation::NodeSetCamera {
+            id: 3,
+            camera: phigs_protocol::CameraSpec {
+                projection: CameraProjection::Parallel {
+                    window: [-2.0, 2.0, -1.0, 1.0],
+                },
+                near: -1.0,
+                far: 1.0,
+                zoom: 2.0,
+                lookat: CameraLookat::Default,
+            },
+        }
+    );
+    let lookat: CameraLookat =
+        serde_json::from_str(r#"{"from": {"view_node": 2, "azimuth": 0.5, "elevation": 0.25}}"#)
+            .unwrap();
+    assert_eq!(
+        lookat,
+        CameraLookat::From {
+            view_node: 2,
+            azimuth: 0.5,
+            elevation: 0.25,
+        }
+    );
+    let lookat: CameraLookat = serde_json::from_str(
+        r#"{"bubble": {"view_node": 2, "azimuth": 0, "elevation": 0.5, "radius": 3}}"#,
+    )
+    .unwrap();
+    assert_eq!(
+        lookat,
+        CameraLookat::Bubble {
+            view_node: 2,
+            azimuth: 0.0,
+            elevation: 0.5,
+            radius: 3.0,
+        }
+    );
+    assert_eq!(
+        parse(
+            r#"{"node_keyframes_set": {"id": 4, "track": {"free": {"keys": [{"time": 1,
+                "transform": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]]}]}}}}"#
+        ),
+        Operation::NodeKeyframesSet {
+            id: 4,
+            track: KeyframeTrack::Free {
+                keys: vec![FreeKey {
+                    time: 1.0,
+                    transform: Transform3::translation(0.0, 0.0, 0.5),
+                    tcb: TcbSpec::default(),
+                }],
+            },
+        }
+    );
+    // A transient transform of a FREE node, and a play at half speed.
+    assert_eq!(
+        parse(
+            r#"{"node_transient_set_free": {"id": 4,
+                "transform": [[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}}"#
+        ),
+        Operation::NodeTransientSetFree {
+            id: 4,
+            transform: Transform3::translation(1.0, 0.0, 0.0),
+        }
+    );
+    assert_eq!(
+        parse(r#"{"node_play": {"rate": 0.5, "looped": true}}"#),
+        Operation::NodePlay {
+            rate: 0.5,
+            looped: true,
+        }
+    );
+    assert_eq!(parse(r#""node_end_step""#), Operation::NodeEndStep);
+    assert_eq!(
+        parse(r#""inquire_node_animation""#),
+        Operation::InquireNodeAnimation
+    );
+}
+
+#[test]
+fn node_display_operations_in_scripts() {
+    assert_eq!(
+        parse(r#"{"post_node": {"workstation": 1, "node": 2, "priority": 0.5}}"#),
+        Operation::PostNode {
+            workstation: 1,
+            node: 2,
+            priority: 0.5,
+        }
+    );
+    assert_eq!(
+        parse(
+            r#"{"set_node_transient_display": {"workstation": 1, "show": true,
+                "colour": [1, 0.5, 0]}}"#
+        ),
+        Operation::SetNodeTransientDisplay {
+            workstation: 1,
+            show: true,
+            colour: [1.0, 0.5, 0.0],
+        }
+    );
+    assert_eq!(
+        parse(r#"{"set_view_camera": {"workstation": 1, "view_index": 1, "camera": 6}}"#),
+        Operation::SetViewCamera {
+            workstation: 1,
+            view_index: 1,
+            camera: Some(6),
+        }
+    );
+    // Unbinding: camera null.
+    assert_eq!(
+        parse(r#"{"set_view_camera": {"workstation": 1, "view_index": 1, "camera": null}}"#),
+        Operation::SetViewCamera {
+            workstation: 1,
+            view_index: 1,
+            camera: None,
+        }
+    );
+}
+
+#[test]
+fn node_replies_and_events_have_json_forms() {
+    use phigs_protocol::{Event, PostedNode, TransientSpec};
+    assert_eq!(
+        serde_json::to_string(&Reply::PostedNodes {
+            nodes: vec![PostedNode {
+                node: 2,
+                priority: 0.5
+            }]
+        })
+        .unwrap(),
+        r#"{"posted_nodes":{"nodes":[{"node":2,"priority":0.5}]}}"#
+    );
+    assert_eq!(
+        serde_json::to_string(&TransientSpec::Dof(0.25)).unwrap(),
+        r#"{"dof":0.25}"#
+    );
+    assert_eq!(
+        serde_json::to_string(&Event::NodesChanged {
+            by: None,
+            nodes: vec![1, 2]
+        })
+        .unwrap(),
+        r#"{"nodes_changed":{"by":null,"nodes":[1,2]}}"#
+    );
+}

@@ -13,10 +13,13 @@ use phigs_protocol::{
     StructureStatus, TextBundle, ViewRepresentation, WorkstationType,
 };
 use phigs_protocol::{
+    CameraLookat, CameraProjection, CameraSpec, DofKey, FreeKey, KeyframeTrack, NodeKindSpec,
+    PostedNode, TcbSpec, Transform3, TransientSpec,
+};
+use phigs_protocol::{
     DepthCueRepresentation, FacetData, FillAreaSetData, LightSource, ReflectanceProperties,
     VertexData,
 };
-use phigs_protocol::{NodeKindSpec, Transform3};
 use proptest::collection::vec;
 use proptest::num::f32 as pf32;
 use proptest::prelude::*;
@@ -75,8 +78,10 @@ fn operation(f: impl Strategy<Value = f32> + Clone + 'static) -> BoxedStrategy<O
         area_operation(f.clone()),
         pick_operation(f.clone()),
         plus_primitive_operation(f.clone()),
-        plus_attribute_operation(f),
+        plus_attribute_operation(f.clone()),
         node_operation(),
+        node_control_operation(),
+        node_display_operation(f),
     ]
     .boxed()
 }
@@ -151,6 +156,223 @@ fn node_operation() -> BoxedStrategy<Operation> {
             }
         ),
         any::<i32>().prop_map(|id| Operation::InquireNode { id }),
+    ]
+    .boxed()
+}
+
+fn camera_spec() -> impl Strategy<Value = CameraSpec> {
+    let projection = prop_oneof![
+        [node_double(), node_double(), node_double(), node_double()]
+            .prop_map(|window| CameraProjection::Parallel { window }),
+        (node_double(), node_double()).prop_map(|(field_of_view, aspect)| {
+            CameraProjection::Perspective {
+                field_of_view,
+                aspect,
+            }
+        }),
+    ];
+    let lookat = prop_oneof![
+        Just(CameraLookat::Default),
+        (any::<i32>(), [node_double(), node_double(), node_double()])
+            .prop_map(|(view_node, up)| CameraLookat::To { view_node, up }),
+        (any::<i32>(), node_double(), node_double()).prop_map(|(view_node, azimuth, elevation)| {
+            CameraLookat::From {
+                view_node,
+                azimuth,
+                elevation,
+            }
+        }),
+        (any::<i32>(), node_double(), node_double(), node_double()).prop_map(
+            |(view_node, azimuth, elevation, radius)| CameraLookat::Bubble {
+                view_node,
+                azimuth,
+                elevation,
+                radius,
+            }
+        ),
+    ];
+    (
+        projection,
+        node_double(),
+        node_double(),
+        node_double(),
+        lookat,
+    )
+        .prop_map(|(projection, near, far, zoom, lookat)| CameraSpec {
+            projection,
+            near,
+            far,
+            zoom,
+            lookat,
+        })
+}
+
+fn tcb() -> impl Strategy<Value = TcbSpec> {
+    (node_double(), node_double(), node_double()).prop_map(|(tension, continuity, bias)| TcbSpec {
+        tension,
+        continuity,
+        bias,
+    })
+}
+
+fn keyframe_track() -> impl Strategy<Value = KeyframeTrack> {
+    prop_oneof![
+        vec(
+            (node_double(), node_double(), tcb()).prop_map(|(time, value, tcb)| DofKey {
+                time,
+                value,
+                tcb
+            }),
+            0..6
+        )
+        .prop_map(|keys| KeyframeTrack::Dof { keys }),
+        vec(
+            (node_double(), transform3(), tcb()).prop_map(|(time, transform, tcb)| FreeKey {
+                time,
+                transform,
+                tcb
+            }),
+            0..3
+        )
+        .prop_map(|keys| KeyframeTrack::Free { keys }),
+        Just(KeyframeTrack::None),
+    ]
+}
+
+fn transient_spec() -> impl Strategy<Value = TransientSpec> {
+    prop_oneof![
+        node_double().prop_map(TransientSpec::Dof),
+        transform3().prop_map(TransientSpec::Transform),
+    ]
+}
+
+/// The node operations of sharing, FREE transients, cameras,
+/// memorisation, keyframes and events (184 to 194).
+fn node_control_operation() -> BoxedStrategy<Operation> {
+    prop_oneof![
+        (
+            any::<(i32, i32)>(),
+            "[a-z]{0,8}",
+            any::<i32>(),
+            transform3()
+        )
+            .prop_map(
+                |((id, father), name, shared, initial)| Operation::NodeShare {
+                    id,
+                    father,
+                    name,
+                    shared,
+                    initial,
+                }
+            ),
+        (any::<i32>(), transform3())
+            .prop_map(|(id, transform)| Operation::NodeTransientSetFree { id, transform }),
+        (any::<i32>(), camera_spec())
+            .prop_map(|(id, camera)| Operation::NodeSetCamera { id, camera }),
+        Just(Operation::NodeEndStep),
+        any::<i32>().prop_map(|id| Operation::InquireNodeState { id }),
+        (any::<i32>(), node_double())
+            .prop_map(|(id, time_step)| Operation::InquireNodeDerivatives { id, time_step }),
+        (any::<i32>(), keyframe_track())
+            .prop_map(|(id, track)| Operation::NodeKeyframesSet { id, track }),
+        (node_double(), any::<bool>())
+            .prop_map(|(rate, looped)| Operation::NodePlay { rate, looped }),
+        node_double().prop_map(|time| Operation::NodeSeek { time }),
+        Just(Operation::InquireNodeAnimation),
+        any::<bool>().prop_map(|enabled| Operation::SubscribeNodeEvents { enabled }),
+    ]
+    .boxed()
+}
+
+/// The node operations of workstations (195 to 199), with floats from `f`.
+fn node_display_operation(
+    f: impl Strategy<Value = f32> + Clone + 'static,
+) -> BoxedStrategy<Operation> {
+    prop_oneof![
+        (any::<(i32, i32)>(), f.clone()).prop_map(|((workstation, node), priority)| {
+            Operation::PostNode {
+                workstation,
+                node,
+                priority,
+            }
+        }),
+        any::<(i32, i32)>()
+            .prop_map(|(workstation, node)| Operation::UnpostNode { workstation, node }),
+        any::<i32>().prop_map(|workstation| Operation::InquirePostedNodes { workstation }),
+        (any::<i32>(), any::<bool>(), rgb(f)).prop_map(|(workstation, show, colour)| {
+            Operation::SetNodeTransientDisplay {
+                workstation,
+                show,
+                colour,
+            }
+        }),
+        (any::<(i32, i32)>(), proptest::option::of(any::<i32>())).prop_map(
+            |((workstation, view_index), camera)| {
+                Operation::SetViewCamera {
+                    workstation,
+                    view_index,
+                    camera,
+                }
+            }
+        ),
+    ]
+    .boxed()
+}
+
+/// Replies to the node state, animation and posted-node inquiries, with
+/// floats from `f`.
+fn node_state_reply(f: impl Strategy<Value = f32> + Clone + 'static) -> BoxedStrategy<Reply> {
+    prop_oneof![
+        (
+            (
+                transform3(),
+                proptest::option::of(transform3()),
+                proptest::option::of(transient_spec()),
+                proptest::option::of(any::<i32>()),
+            ),
+            (
+                vec(any::<i32>(), 0..5),
+                proptest::option::of(camera_spec()),
+                proptest::option::of([node_double(), node_double(), node_double()]),
+                any::<bool>(),
+            )
+        )
+            .prop_map(
+                |(
+                    (initial, variable, transient, dock),
+                    (sharing, camera, dof_history, has_track),
+                )| Reply::NodeState {
+                    initial,
+                    variable,
+                    transient,
+                    dock,
+                    sharing,
+                    camera,
+                    dof_history,
+                    has_track,
+                }
+            ),
+        (node_double(), node_double())
+            .prop_map(|(first, second)| Reply::NodeDerivatives { first, second }),
+        (
+            node_double(),
+            node_double(),
+            any::<bool>(),
+            proptest::option::of([node_double(), node_double()]),
+            vec(any::<i32>(), 0..5)
+        )
+            .prop_map(|(time, rate, looped, range, tracks)| Reply::NodeAnimation {
+                time,
+                rate,
+                looped,
+                range,
+                tracks,
+            }),
+        vec(
+            (any::<i32>(), f).prop_map(|(node, priority)| PostedNode { node, priority }),
+            0..6
+        )
+        .prop_map(|nodes| Reply::PostedNodes { nodes }),
     ]
     .boxed()
 }
@@ -1259,8 +1481,9 @@ fn reply(f: impl Strategy<Value = f32> + Clone + 'static) -> impl Strategy<Value
         structure_reply(f.clone()),
         workstation_reply(f.clone()),
         pick_reply(f.clone()),
-        plus_reply(f),
+        plus_reply(f.clone()),
         node_reply(),
+        node_state_reply(f),
     ]
 }
 
@@ -1462,6 +1685,8 @@ fn server_message(
         }),
         any::<i32>()
             .prop_map(|workstation| ServerMessage::Event(Event::WorkstationClosed { workstation })),
+        (proptest::option::of(any::<u64>()), vec(any::<i32>(), 0..8))
+            .prop_map(|(by, nodes)| ServerMessage::Event(Event::NodesChanged { by, nodes })),
     ]
 }
 

@@ -54,6 +54,41 @@ enum Command {
         #[arg(long)]
         workstation: Option<i32>,
     },
+    /// Build and inspect the server's data hierarchy of node_3D frames.
+    Node {
+        #[command(subcommand)]
+        command: NodeCommand,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum NodeCommand {
+    /// Build a URDF robot's node hierarchy on the server (one node_create
+    /// per node) and print the identifiers and names of the nodes made.
+    ///
+    /// Each URDF joint becomes a node named after it (fixed: NEUTRAL,
+    /// revolute and continuous: rotational JOINT, prismatic: translational
+    /// JOINT, floating: FREE) and the root link a NEUTRAL node under
+    /// --father; identifiers run from --first-id on, depth first. Nothing is
+    /// created if one node is refused. Without --server the nodes go to an
+    /// embedded server that ends with this command, so the import is then
+    /// only a check of the file.
+    #[command(name = "import-urdf")]
+    ImportUrdf {
+        /// The URDF file.
+        file: PathBuf,
+        /// The node to build the robot under (0: WORLD).
+        #[arg(long, default_value_t = 0, value_name = "ID")]
+        father: i32,
+        /// The identifier of the root link's node; the others follow.
+        #[arg(
+            long,
+            default_value_t = 1,
+            value_name = "N",
+            allow_negative_numbers = true
+        )]
+        first_id: i32,
+    },
 }
 
 fn main() -> ExitCode {
@@ -71,10 +106,10 @@ fn main() -> ExitCode {
 fn run(args: Args) -> anyhow::Result<bool> {
     let runtime = tokio::runtime::Runtime::new().context("cannot start the tokio runtime")?;
     runtime.block_on(async {
-        let mut client = connect(&args).await?;
         match &args.command {
             Command::Run { script } => {
                 let ops = load(script)?;
+                let mut client = connect(&args).await?;
                 let outcomes = script::run(&mut client, ops).await?;
                 for outcome in &outcomes {
                     println!("{}", outcome.to_json());
@@ -88,6 +123,7 @@ fn run(args: Args) -> anyhow::Result<bool> {
             } => {
                 let ops = load(script)?;
                 let workstation = workstation.or_else(|| first_workstation(&ops)).unwrap_or(1);
+                let mut client = connect(&args).await?;
                 let outcomes = script::run(&mut client, ops).await?;
                 for outcome in outcomes.iter().filter(|o| o.result.is_err()) {
                     println!("{}", outcome.to_json());
@@ -109,6 +145,7 @@ fn run(args: Args) -> anyhow::Result<bool> {
             } => {
                 let ops = load(script)?;
                 let workstation = workstation.or_else(|| first_workstation(&ops)).unwrap_or(1);
+                let mut client = connect(&args).await?;
                 let outcomes = script::run(&mut client, ops).await?;
                 for outcome in outcomes.iter().filter(|o| o.result.is_err()) {
                     eprintln!("{}", outcome.to_json());
@@ -123,8 +160,82 @@ fn run(args: Args) -> anyhow::Result<bool> {
                 print!("{text}");
                 Ok(outcomes.iter().all(|o| o.result.is_ok()))
             }
+            Command::Node {
+                command:
+                    NodeCommand::ImportUrdf {
+                        file,
+                        father,
+                        first_id,
+                    },
+            } => import_urdf(&args, file, *father, *first_id).await,
         }
     })
+}
+
+/// `phigs node import-urdf`: translates the file first, so that a bad one
+/// is refused before any server is contacted.
+#[cfg(feature = "embedded")]
+async fn import_urdf(args: &Args, file: &Path, father: i32, first_id: i32) -> anyhow::Result<bool> {
+    use phigs_client::urdf_import;
+    let text =
+        std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
+    let import = urdf_import::plan(&text, father, first_id)
+        .with_context(|| format!("cannot import {}", file.display()))?;
+    let mut client = connect(args).await?;
+    urdf_import::import(&mut client, &import)
+        .await
+        .with_context(|| format!("cannot import {}", file.display()))?;
+    if args.server.is_none() {
+        eprintln!(
+            "checked only: the embedded server ends with this command (pass --server ADDR to keep the nodes)"
+        );
+    }
+    println!(
+        "robot {}: {} nodes under node {father}",
+        import.robot,
+        import.nodes.len()
+    );
+    let kinds: Vec<String> = import.nodes.iter().map(|n| kind_label(&n.kind)).collect();
+    let kind_width = kinds.iter().map(String::len).max().unwrap_or(0).max(4);
+    println!(
+        "{:>11} {:>11}  {:<kind_width$}  name",
+        "id", "father", "kind"
+    );
+    for (node, kind) in import.nodes.iter().zip(&kinds) {
+        println!(
+            "{:>11} {:>11}  {kind:<kind_width$}  {}",
+            node.id, node.father, node.name
+        );
+    }
+    Ok(true)
+}
+
+#[cfg(not(feature = "embedded"))]
+async fn import_urdf(_: &Args, _: &Path, _: i32, _: i32) -> anyhow::Result<bool> {
+    anyhow::bail!("this phigs was built without the embedded feature, which URDF import needs")
+}
+
+/// A node type as the import table shows it.
+#[cfg(feature = "embedded")]
+fn kind_label(kind: &phigs_client::protocol::NodeKindSpec) -> String {
+    use phigs_client::protocol::NodeKindSpec;
+    match kind {
+        NodeKindSpec::Neutral => "neutral".to_owned(),
+        NodeKindSpec::Joint {
+            translational,
+            limits: [lowest, highest],
+        } => {
+            let motion = if *translational {
+                "translational"
+            } else {
+                "rotational"
+            };
+            format!("joint {motion} [{lowest}, {highest}]")
+        }
+        NodeKindSpec::Free { scalable: true } => "free scalable".to_owned(),
+        NodeKindSpec::Free { scalable: false } => "free".to_owned(),
+        other => format!("{other:?}"),
+    }
 }
 
 async fn connect(args: &Args) -> anyhow::Result<Client> {

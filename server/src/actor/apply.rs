@@ -255,7 +255,7 @@ impl Actor {
             | Operation::UnpostNode { .. }
             | Operation::InquirePostedNodes { .. }
             | Operation::SetNodeTransientDisplay { .. }
-            | Operation::SetViewCamera { .. }) => self.apply_node(session, op),
+            | Operation::SetViewCamera { .. }) => self.apply_node_display(op),
         }
     }
 

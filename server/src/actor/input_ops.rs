@@ -35,10 +35,11 @@ use phigs_protocol::{
 };
 
 use super::apply::{Failure, Outcome};
+use super::workstation_ops::Drawer;
 use super::{Actor, SessionId};
 use crate::checks;
 use crate::render::Viewport;
-use crate::traverse::{self, pick, DrawList};
+use crate::traverse::{pick, DrawList};
 use crate::workstation::{PickDevice, Workstation};
 
 impl Actor {
@@ -122,11 +123,11 @@ impl Actor {
                 point,
                 aperture,
             } => {
-                let ws = self.workstation(workstation)?;
+                let (mut drawer, ws) = self.viewed(workstation)?;
                 let state = ws.pick.device(device)?;
                 require_mode(state, device, OperatingMode::Event)?;
                 let receiver = state.event_session;
-                let (status, path) = self.pick_at(ws, state, point, aperture, 0)?;
+                let (status, path) = pick_at(&mut drawer, ws, state, point, aperture, 0)?;
                 if let Some(receiver) = receiver {
                     let event = Event::Pick {
                         workstation,
@@ -164,7 +165,7 @@ impl Actor {
 
     /// A request or sample pick on a device that must be in `mode`.
     fn pick_reply(
-        &self,
+        &mut self,
         workstation: i32,
         device: i32,
         mode: OperatingMode,
@@ -172,60 +173,59 @@ impl Actor {
         aperture: f32,
         depth: i32,
     ) -> Result<Outcome, Failure> {
-        let ws = self.workstation(workstation)?;
+        let (mut drawer, ws) = self.viewed(workstation)?;
         let state = ws.pick.device(device)?;
         require_mode(state, device, mode)?;
         let depth = checks::path_depth(depth)?;
-        let (status, path) = self.pick_at(ws, state, point, aperture, depth)?;
+        let (status, path) = pick_at(&mut drawer, ws, state, point, aperture, depth)?;
         Ok(Outcome::Reply(Reply::Pick { status, path }))
     }
+}
 
-    /// What `state`, a pick device of `ws`, picks at `point` with
-    /// `aperture`: the status and the path in the device's order, cut to
-    /// `depth` (0: whole).
-    fn pick_at(
-        &self,
-        ws: &Workstation,
-        state: &PickDevice,
-        point: [f32; 2],
-        aperture: f32,
-        depth: usize,
-    ) -> Result<(PickStatus, Vec<PickStep>), Failure> {
-        checks::finite("pick point x", point[0])?;
-        checks::finite("pick point y", point[1])?;
-        checks::finite("pick aperture", aperture)?;
-        if aperture < 0.0 {
-            return Err((
-                ErrorCode::BAD_ARGUMENT,
-                format!("the pick aperture {aperture} is negative"),
-            ));
-        }
-        let traversed;
-        let list: &DrawList = match ws.picture_shown() {
-            Some(picture) => &picture.list,
-            None => {
-                let roots = ws.traversal_roots();
-                traversed =
-                    traverse::traverse(&self.store, &roots, ws, self.limits.max_execute_depth);
-                &traversed
-            }
-        };
-        let surface = Viewport {
-            width: ws.width,
-            height: ws.height,
-        };
-        let at = pick::PickPoint {
-            point: Vec2::from(point),
-            aperture,
-        };
-        Ok(match pick::pick(list, &surface, at, &state.filter) {
-            Some(item) => {
-                let path = pick::arrange(pick::pick_path(list, item), state.order, depth);
-                (PickStatus::Ok, path)
-            }
-            None => (PickStatus::NoPick, Vec::new()),
-        })
+/// What `state`, a pick device of `ws`, picks at `point` with `aperture`:
+/// the status and the path in the device's order, cut to `depth` (0:
+/// whole). The picture picked in is the one `ws` shows, drawn by `drawer`
+/// unless `ws` keeps one.
+fn pick_at(
+    drawer: &mut Drawer<'_>,
+    ws: &Workstation,
+    state: &PickDevice,
+    point: [f32; 2],
+    aperture: f32,
+    depth: usize,
+) -> Result<(PickStatus, Vec<PickStep>), Failure> {
+    checks::finite("pick point x", point[0])?;
+    checks::finite("pick point y", point[1])?;
+    checks::finite("pick aperture", aperture)?;
+    if aperture < 0.0 {
+        return Err((
+            ErrorCode::BAD_ARGUMENT,
+            format!("the pick aperture {aperture} is negative"),
+        ));
     }
+    let traversed;
+    let list: &DrawList = match ws.picture_shown() {
+        Some(picture) => &picture.list,
+        None => {
+            traversed = drawer.draw(ws).list;
+            &traversed
+        }
+    };
+    let surface = Viewport {
+        width: ws.width,
+        height: ws.height,
+    };
+    let at = pick::PickPoint {
+        point: Vec2::from(point),
+        aperture,
+    };
+    Ok(match pick::pick(list, &surface, at, &state.filter) {
+        Some(item) => {
+            let path = pick::arrange(pick::pick_path(list, item), state.order, depth);
+            (PickStatus::Ok, path)
+        }
+        None => (PickStatus::NoPick, Vec::new()),
+    })
 }
 
 /// Error 251 or 252 unless `state`, device number `device`, is in `mode`;

@@ -14,7 +14,9 @@
 mod apply;
 mod archive_ops;
 mod input_ops;
+mod node_display;
 mod node_ops;
+mod playback;
 mod render_thread;
 mod structure_ops;
 mod window_ops;
@@ -71,6 +73,8 @@ struct SessionState {
     element_pointer: usize,
     edit_mode: phigs_protocol::EditMode,
     archive: archive_ops::SessionArchives,
+    /// Whether the session gets `Event::NodesChanged`.
+    node_events: bool,
 }
 
 /// The actor's state.
@@ -82,6 +86,8 @@ pub struct Actor {
     archive_files: archive_ops::ArchiveFiles,
     /// The data hierarchy of node_3D frames, shared by every session.
     nodes: node_ops::Nodes,
+    /// The keyframe animation of the hierarchy and its player.
+    playback: playback::Playback,
     limits: Limits,
     render: RenderThread,
     /// Changes with every operation that may change the store or a
@@ -117,6 +123,7 @@ impl Actor {
             open_structures: HashMap::new(),
             archive_files: archive_ops::ArchiveFiles::default(),
             nodes: node_ops::Nodes::default(),
+            playback: playback::Playback::default(),
             limits,
             render,
             model_version: 0,
@@ -128,11 +135,15 @@ impl Actor {
     }
 
     /// Applies commands, and what users do to windows, until every sender
-    /// of commands is gone.
+    /// of commands is gone; plays keyframe frames while the animation
+    /// plays.
     pub async fn run(mut self, mut commands: mpsc::Receiver<Command>) {
         let Some(mut notices) = self.notice_receiver.take() else {
             return;
         };
+        let mut frames =
+            tokio::time::interval(std::time::Duration::from_secs_f64(playback::FRAME_INTERVAL));
+        frames.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
         loop {
             tokio::select! {
                 command = commands.recv() => match command {
@@ -140,6 +151,7 @@ impl Actor {
                     None => break,
                 },
                 Some(notice) = notices.recv() => self.handle_notice(notice),
+                _ = frames.tick(), if self.playback.frames_due() => self.play_frame(),
             }
         }
     }
@@ -161,6 +173,7 @@ impl Actor {
                     self.apply(session, seq, op);
                 }
                 self.refresh_windows();
+                self.flush_node_edits(session);
             }
             Command::Close { session } => {
                 if let Some(state) = self.sessions.remove(&session) {

@@ -1,17 +1,23 @@
 //! The data hierarchy's operations: the actor owns one [`Hierarchy`] per
 //! server, shared by every session, and the application's node
-//! identifiers (`i32`s, 0 for WORLD) for its nodes.
+//! identifiers (`i32`s, 0 for WORLD) for its nodes, the parameters of its
+//! CAMERA nodes, and the nodes each batch edited (for
+//! `Event::NodesChanged`; the keyframe operations are in `playback.rs`).
 //!
 //! Editing operations answer nothing unless they fail; a refused one
 //! changes nothing (the hierarchy checks everything before it changes
-//! anything) and carries the Phigs node error numbers (9101 to 9112), or
-//! 9005 for arguments that are not finite or transforms that are not what
-//! the node needs. Inquiries answer [`Reply::NodeTransform`],
-//! [`Reply::IkResult`] and [`Reply::Node`].
+//! anything) and carries the Phigs node error numbers (9101 to 9113), the
+//! view error numbers of ISO 9592 for camera parameters (151 to 164, see
+//! [`CameraError::code`]), or 9005 for arguments that are not finite or
+//! transforms that are not what the node needs. Inquiries answer
+//! [`Reply::NodeTransform`], [`Reply::IkResult`], [`Reply::Node`],
+//! [`Reply::NodeState`] and [`Reply::NodeDerivatives`].
 //!
 //! Choices of protocol version 1:
 //!
-//! - `node_transient_set` gives JOINT nodes only a transient DOF.
+//! - `node_transient_set` gives JOINT nodes only a transient DOF;
+//!   `node_transient_set_free` gives FREE and CAMERA nodes a transient
+//!   variable transform (a JOINT: 9105).
 //! - `node_transfer` to a terminal new father is refused (9109) rather than
 //!   inserting a NEUTRAL node the application would have no identifier
 //!   for.
@@ -20,19 +26,40 @@
 //!   hierarchy refuses it unless the node may scale.
 //! - `node_solve_ik` takes at most [`MAX_IK_ITERATIONS`] iterations, so one
 //!   solve cannot hold the actor for long.
+//! - `node_share` shares the datum of a terminal node other than a CAMERA
+//!   (FIGURE, LIGHT, application types); anything else is refused (9005).
+//! - A CAMERA without `node_set_camera` keeps the variable transform
+//!   `node_set_free` gives it and has the parameters [`DEFAULT_CAMERA`]. A
+//!   camera with parameters has its variable transform recomputed from its
+//!   lookat mode before every read of a pose ([`Nodes::refresh_cameras`]),
+//!   so `node_set_free` on it lasts until the next read. `node_set_camera`
+//!   refuses a view node that does not exist (9101) or is the camera
+//!   itself (9005), and a lookat that cannot be made now (the view node at
+//!   the camera: 159; the up vector along the viewing direction: 161);
+//!   later, a view node that is gone or such a lookat leaves the camera
+//!   where it was.
+//! - `node_end_step` moves nothing, so it sends no event; the events list
+//!   the nodes an operation names (for IK the chain's joints, for
+//!   `node_delete` the whole branch, for `node_seek` the animated nodes).
 
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use glam::DMat4;
+use glam::{DMat4, DVec3};
 use phigs_protocol::{
-    CameraSpec, ErrorCode, NodeKindSpec, Operation, Reply, Transform3, WORLD_NODE,
+    CameraLookat, CameraProjection, CameraSpec, ErrorCode, NodeKindSpec, Operation, Reply,
+    Transform3, TransientSpec, WORLD_NODE,
 };
 
 use super::apply::{bad_argument, Failure, Outcome};
 use super::{Actor, SessionId};
+use crate::hierarchy::camera::{
+    CameraError, CameraParameters, CameraPose, LookatMode, Projection, Window,
+};
 use crate::hierarchy::ik::{IkError, IkOptions, IkSolver, IkTarget};
-use crate::hierarchy::{Dit, Hierarchy, HierarchyError, JointKind, NodeId, NodeKind};
+use crate::hierarchy::{
+    Dit, Hierarchy, HierarchyError, JointKind, NodeId, NodeKind, TransientValue,
+};
 
 /// The most iterations one `node_solve_ik` may ask for.
 pub(super) const MAX_IK_ITERATIONS: u32 = 10_000;
@@ -45,6 +72,9 @@ pub(super) struct Nodes {
     pub(super) ids: HashMap<NodeId, i32>,
     /// The parameters `node_set_camera` gave CAMERA nodes.
     pub(super) cameras: HashMap<NodeId, CameraSpec>,
+    /// The nodes edited in the batch being applied, for
+    /// `Event::NodesChanged`.
+    pub(super) edited: Vec<i32>,
 }
 
 impl Default for Nodes {
@@ -54,6 +84,7 @@ impl Default for Nodes {
             by_id: HashMap::from([(WORLD_NODE, NodeId::WORLD)]),
             ids: HashMap::from([(NodeId::WORLD, WORLD_NODE)]),
             cameras: HashMap::new(),
+            edited: Vec::new(),
         }
     }
 }
@@ -65,6 +96,125 @@ impl Nodes {
             .get(&id)
             .copied()
             .ok_or_else(|| (ErrorCode::UNKNOWN_NODE, format!("node {id} does not exist")))
+    }
+
+    /// Recomputes the variable DIT of every CAMERA node that
+    /// `node_set_camera` gave parameters, from its lookat mode: the camera
+    /// frame from [`CameraPose::lookat`] (with the camera node's frame
+    /// before its variable DIT and the view node's global DIT), made
+    /// relative to the camera node's base frame. A camera whose view node
+    /// no longer exists, or whose pose cannot be made now (the view node at
+    /// the camera, the up vector along the viewing direction, a base frame
+    /// that scales), stays where it was. Every reader of camera poses calls
+    /// this first.
+    pub(super) fn refresh_cameras(&mut self) {
+        let Nodes {
+            hierarchy,
+            by_id,
+            cameras,
+            ..
+        } = self;
+        for (&camera, spec) in cameras.iter() {
+            let (mode, view_node) = lookat_mode(&spec.lookat);
+            let view_node = match view_node {
+                Some(id) => match by_id.get(&id) {
+                    Some(&node) => Some(node),
+                    None => continue,
+                },
+                None => None,
+            };
+            if let Some(variable) = camera_variable(hierarchy, camera, &mode, view_node) {
+                let unchanged = hierarchy
+                    .free(camera)
+                    .is_ok_and(|current| current.direct == variable.direct);
+                if !unchanged {
+                    // Refused only for a base frame that scales: the camera
+                    // then stays where it was.
+                    let _ = hierarchy.set_free(camera, variable);
+                }
+            }
+        }
+    }
+
+    /// The parameters of a CAMERA node: those `node_set_camera` gave it,
+    /// or the default (a parallel camera showing [-1, 1]^2 between -1 and
+    /// 1, zoom 1, in its own frame).
+    pub(super) fn camera_spec(&self, node: NodeId) -> CameraSpec {
+        self.cameras.get(&node).copied().unwrap_or(DEFAULT_CAMERA)
+    }
+
+    /// Refuses a node identifier that is in use (WORLD's among them).
+    fn check_free_id(&self, id: i32) -> Result<(), Failure> {
+        if self.by_id.contains_key(&id) {
+            return Err((
+                ErrorCode::NODE_ID_IN_USE,
+                format!("node identifier {id} is in use"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Gives a new node the application's identifier `id`.
+    fn name_node(&mut self, id: i32, node: NodeId) {
+        self.by_id.insert(id, node);
+        self.ids.insert(node, id);
+        self.edited.push(id);
+    }
+
+    /// The application's identifiers of `nodes`, in their order.
+    fn ids_of(&self, nodes: &[NodeId]) -> Vec<i32> {
+        nodes
+            .iter()
+            .filter_map(|node| self.ids.get(node).copied())
+            .collect()
+    }
+
+    /// The `inquire_node_state` reply for `node` (cameras refreshed).
+    fn state(&mut self, node: NodeId, has_track: bool) -> Result<Reply, Failure> {
+        let hierarchy = &mut self.hierarchy;
+        let initial = transform3(&hierarchy.initial(node).map_err(failure)?.direct);
+        let variable = match *hierarchy.kind(node).map_err(failure)? {
+            NodeKind::Joint { kind, .. } => {
+                let q = hierarchy.dof(node).map_err(failure)?;
+                Some(match kind {
+                    JointKind::Rotational => DMat4::from_rotation_z(q),
+                    JointKind::Translational => DMat4::from_translation(DVec3::new(0.0, 0.0, q)),
+                })
+            }
+            NodeKind::Free { .. } | NodeKind::Camera => {
+                Some(hierarchy.free(node).map_err(failure)?.direct)
+            }
+            _ => None,
+        };
+        let transient =
+            hierarchy
+                .transient_value(node)
+                .map_err(failure)?
+                .map(|value| match value {
+                    TransientValue::Dof(q) => TransientSpec::Dof(q),
+                    TransientValue::Variable(variable) => {
+                        TransientSpec::Transform(transform3(&variable.direct))
+                    }
+                });
+        let dock = hierarchy
+            .dock_of(node)
+            .map_err(failure)?
+            .and_then(|dock| self.ids.get(&dock).copied());
+        let sharing = match self.hierarchy.sharing(node) {
+            Ok(sharing) => self.ids_of(sharing),
+            Err(HierarchyError::NotShareable) => Vec::new(),
+            Err(error) => return Err(failure(error)),
+        };
+        Ok(Reply::NodeState {
+            initial,
+            variable: variable.as_ref().map(transform3),
+            transient,
+            dock,
+            sharing,
+            camera: self.cameras.get(&node).copied(),
+            dof_history: self.hierarchy.dof_history(node).ok(),
+            has_track,
+        })
     }
 
     /// The nodes of the branch rooted at `root`, `root` first.
@@ -88,7 +238,16 @@ impl Actor {
         session: SessionId,
         op: Operation,
     ) -> Result<Outcome, Failure> {
-        let _ = session;
+        if matches!(
+            op,
+            Operation::NodeKeyframesSet { .. }
+                | Operation::NodePlay { .. }
+                | Operation::NodeSeek { .. }
+                | Operation::InquireNodeAnimation
+                | Operation::SubscribeNodeEvents { .. }
+        ) {
+            return self.apply_playback(session, op);
+        }
         let nodes = &mut self.nodes;
         match op {
             Operation::NodeCreate {
@@ -98,37 +257,53 @@ impl Actor {
                 kind,
                 initial,
             } => {
-                if nodes.by_id.contains_key(&id) {
-                    return Err((
-                        ErrorCode::NODE_ID_IN_USE,
-                        format!("node identifier {id} is in use"),
-                    ));
-                }
+                nodes.check_free_id(id)?;
                 let father = nodes.node(father)?;
                 let node = nodes
                     .hierarchy
                     .create(father, &name, node_kind(kind), dit(&initial))
                     .map_err(failure)?;
-                nodes.by_id.insert(id, node);
-                nodes.ids.insert(node, id);
+                nodes.name_node(id, node);
+            }
+            Operation::NodeShare {
+                id,
+                father,
+                name,
+                shared,
+                initial,
+            } => {
+                nodes.check_free_id(id)?;
+                let father = nodes.node(father)?;
+                let shared = nodes.node(shared)?;
+                let node = nodes
+                    .hierarchy
+                    .share(father, &name, shared, dit(&initial))
+                    .map_err(failure)?;
+                nodes.name_node(id, node);
             }
             Operation::NodeDelete { id } => {
                 let node = nodes.node(id)?;
                 let branch = nodes.branch_ids(node);
                 nodes.hierarchy.delete(node).map_err(failure)?;
+                let wall = self.playback.wall();
                 for node in branch {
                     if let Some(id) = nodes.ids.remove(&node) {
                         nodes.by_id.remove(&id);
+                        nodes.edited.push(id);
                     }
+                    nodes.cameras.remove(&node);
+                    self.playback.forget(node, wall);
                 }
             }
             Operation::NodeRename { id, name } => {
                 let node = nodes.node(id)?;
                 nodes.hierarchy.rename(node, &name).map_err(failure)?;
+                nodes.edited.push(id);
             }
             Operation::NodeSetDof { id, value } => {
                 let node = nodes.node(id)?;
                 nodes.hierarchy.set_dof(node, value).map_err(failure)?;
+                nodes.edited.push(id);
             }
             Operation::NodeSetDofs { ids, values } => {
                 let joints = ids
@@ -139,6 +314,7 @@ impl Actor {
                     .hierarchy
                     .set_dofs(&joints, &values)
                     .map_err(failure)?;
+                nodes.edited.extend(ids);
             }
             Operation::NodeSetFree { id, transform } => {
                 let node = nodes.node(id)?;
@@ -146,29 +322,46 @@ impl Actor {
                     .hierarchy
                     .set_free(node, dit(&transform))
                     .map_err(failure)?;
+                nodes.edited.push(id);
             }
             Operation::NodeTransientSet { id, value } => {
                 let node = nodes.node(id)?;
                 nodes
                     .hierarchy
-                    .transient_set(node, crate::hierarchy::TransientValue::Dof(value))
+                    .transient_set(node, TransientValue::Dof(value))
                     .map_err(failure)?;
+                nodes.edited.push(id);
+            }
+            Operation::NodeTransientSetFree { id, transform } => {
+                let node = nodes.node(id)?;
+                nodes
+                    .hierarchy
+                    .transient_set(node, TransientValue::Variable(dit(&transform)))
+                    .map_err(|error| match error {
+                        HierarchyError::TransientMismatch => failure(HierarchyError::NotFree),
+                        error => failure(error),
+                    })?;
+                nodes.edited.push(id);
             }
             Operation::NodeTransientValidate { id } => {
                 let node = nodes.node(id)?;
                 nodes.hierarchy.transient_validate(node).map_err(failure)?;
+                nodes.edited.push(id);
             }
             Operation::NodeTransientDiscard { id } => {
                 let node = nodes.node(id)?;
                 nodes.hierarchy.transient_discard(node).map_err(failure)?;
+                nodes.edited.push(id);
             }
             Operation::NodeDock { id } => {
                 let node = nodes.node(id)?;
                 nodes.hierarchy.dock(node).map_err(failure)?;
+                nodes.edited.push(id);
             }
             Operation::NodeUndock { id } => {
                 let node = nodes.node(id)?;
                 nodes.hierarchy.undock(node).map_err(failure)?;
+                nodes.edited.push(id);
             }
             Operation::NodeTransfer { id, new_father } => {
                 let node = nodes.node(id)?;
@@ -177,10 +370,32 @@ impl Actor {
                     return Err(failure(HierarchyError::TerminalHasNoChildren));
                 }
                 nodes.hierarchy.transfer(node, father).map_err(failure)?;
+                nodes.edited.push(id);
             }
+            Operation::NodeSetCamera { id, camera } => {
+                let node = nodes.node(id)?;
+                if *nodes.hierarchy.kind(node).map_err(failure)? != NodeKind::Camera {
+                    return Err((
+                        ErrorCode::NOT_A_CAMERA,
+                        format!("node {id} is not a CAMERA"),
+                    ));
+                }
+                camera_parameters(&camera).map_err(camera_failure)?;
+                let (mode, view_node) = lookat_mode(&camera.lookat);
+                let view_node = view_node.map(|view| nodes.node(view)).transpose()?;
+                if view_node == Some(node) {
+                    return Err(bad_argument("a camera cannot be its own view node"));
+                }
+                let (variable, _) = camera_pose(&mut nodes.hierarchy, node, &mode, view_node)?;
+                nodes.hierarchy.set_free(node, variable).map_err(failure)?;
+                nodes.cameras.insert(node, camera);
+                nodes.edited.push(id);
+            }
+            Operation::NodeEndStep => nodes.hierarchy.end_step(),
             Operation::NodeRelativeTransform { a, b } => {
                 let a = nodes.node(a)?;
                 let b = nodes.node(b)?;
+                nodes.refresh_cameras();
                 let a_from_b = nodes.hierarchy.a_from_b(a, b).map_err(failure)?;
                 return Ok(Outcome::Reply(Reply::NodeTransform {
                     transform: transform3(&a_from_b),
@@ -188,6 +403,7 @@ impl Actor {
             }
             Operation::InquireNodeGlobalTransform { id } => {
                 let node = nodes.node(id)?;
+                nodes.refresh_cameras();
                 let world_from_node = nodes.hierarchy.world_from_node(node).map_err(failure)?;
                 return Ok(Outcome::Reply(Reply::NodeTransform {
                     transform: transform3(&world_from_node),
@@ -220,9 +436,15 @@ impl Actor {
                     max_iterations,
                     ..IkOptions::default()
                 };
-                let report = IkSolver::new(&nodes.hierarchy, end)
-                    .and_then(|mut solver| solver.solve(&mut nodes.hierarchy, &target, &options))
+                nodes.refresh_cameras();
+                let mut solver = IkSolver::new(&nodes.hierarchy, end).map_err(ik_failure)?;
+                let report = solver
+                    .solve(&mut nodes.hierarchy, &target, &options)
                     .map_err(ik_failure)?;
+                let joints = solver.chain().joints();
+                nodes
+                    .edited
+                    .extend(joints.iter().filter_map(|joint| nodes.ids.get(joint)));
                 // The DOFs moved: pictures of the hierarchy are out of date.
                 self.model_version = self.model_version.wrapping_add(1);
                 return Ok(Outcome::Reply(Reply::IkResult {
@@ -240,12 +462,7 @@ impl Actor {
                     .father(node)
                     .map_err(failure)?
                     .and_then(|father| nodes.ids.get(&father).copied());
-                let children = hierarchy
-                    .children(node)
-                    .map_err(failure)?
-                    .iter()
-                    .filter_map(|child| nodes.ids.get(child).copied())
-                    .collect();
+                let children = nodes.ids_of(hierarchy.children(node).map_err(failure)?);
                 let kind = node_kind_spec(hierarchy.kind(node).map_err(failure)?);
                 let dof = hierarchy.dof(node).ok();
                 return Ok(Outcome::Reply(Reply::Node {
@@ -256,6 +473,20 @@ impl Actor {
                     dof,
                 }));
             }
+            Operation::InquireNodeState { id } => {
+                let node = nodes.node(id)?;
+                nodes.refresh_cameras();
+                let has_track = self.playback.has_track(node);
+                return nodes.state(node, has_track).map(Outcome::Reply);
+            }
+            Operation::InquireNodeDerivatives { id, time_step } => {
+                let node = nodes.node(id)?;
+                let (first, second) = nodes
+                    .hierarchy
+                    .dof_derivatives(node, time_step)
+                    .map_err(failure)?;
+                return Ok(Outcome::Reply(Reply::NodeDerivatives { first, second }));
+            }
             other => {
                 return Err(bad_argument(format!(
                     "{} is not a node operation",
@@ -265,6 +496,119 @@ impl Actor {
         }
         Ok(Outcome::Done)
     }
+}
+
+/// The parameters of a CAMERA node that `node_set_camera` has not set.
+pub(super) const DEFAULT_CAMERA: CameraSpec = CameraSpec {
+    projection: CameraProjection::Parallel {
+        window: [-1.0, 1.0, -1.0, 1.0],
+    },
+    near: -1.0,
+    far: 1.0,
+    zoom: 1.0,
+    lookat: CameraLookat::Default,
+};
+
+/// The checked camera parameters of a wire camera specification (its
+/// projection, near and far distances and zoom; the lookat mode apart).
+pub(super) fn camera_parameters(spec: &CameraSpec) -> Result<CameraParameters, CameraError> {
+    let projection = match spec.projection {
+        CameraProjection::Parallel {
+            window: [u_min, u_max, v_min, v_max],
+        } => Projection::Parallel {
+            window: Window {
+                u_min,
+                u_max,
+                v_min,
+                v_max,
+            },
+        },
+        CameraProjection::Perspective {
+            field_of_view,
+            aspect,
+        } => Projection::Perspective {
+            field_of_view,
+            aspect,
+        },
+    };
+    CameraParameters::new(projection, spec.near, spec.far, spec.zoom)
+}
+
+/// The hierarchy's form of a wire lookat mode, and the application's
+/// identifier of its view node (none for the default mode).
+fn lookat_mode(lookat: &CameraLookat) -> (LookatMode, Option<i32>) {
+    match *lookat {
+        CameraLookat::Default => (LookatMode::Default, None),
+        CameraLookat::To { view_node, up } => (
+            LookatMode::To {
+                up: DVec3::from_array(up),
+            },
+            Some(view_node),
+        ),
+        CameraLookat::From {
+            view_node,
+            azimuth,
+            elevation,
+        } => (LookatMode::From { azimuth, elevation }, Some(view_node)),
+        CameraLookat::Bubble {
+            view_node,
+            azimuth,
+            elevation,
+            radius,
+        } => (
+            LookatMode::Bubble {
+                azimuth,
+                elevation,
+                radius,
+            },
+            Some(view_node),
+        ),
+    }
+}
+
+/// The variable DIT that puts `camera` where `mode` says, relative to its
+/// base frame (its father's global DIT times its initial DIT); `None` where
+/// the pose cannot be made.
+fn camera_variable(
+    hierarchy: &mut Hierarchy,
+    camera: NodeId,
+    mode: &LookatMode,
+    view_node: Option<NodeId>,
+) -> Option<Dit> {
+    camera_pose(hierarchy, camera, mode, view_node)
+        .ok()
+        .map(|(variable, _)| variable)
+}
+
+/// The camera's variable DIT for `mode` (relative to its base frame) and
+/// its pose in world coordinates, or why the lookat cannot be made.
+fn camera_pose(
+    hierarchy: &mut Hierarchy,
+    camera: NodeId,
+    mode: &LookatMode,
+    view_node: Option<NodeId>,
+) -> Result<(Dit, CameraPose), Failure> {
+    let father = hierarchy
+        .father(camera)
+        .map_err(failure)?
+        .unwrap_or(NodeId::WORLD);
+    let world_from_base = hierarchy
+        .global(father)
+        .map_err(failure)?
+        .then(&hierarchy.initial(camera).map_err(failure)?);
+    let world_from_view_node = match view_node {
+        Some(node) => hierarchy.world_from_node(node).map_err(failure)?,
+        None => DMat4::IDENTITY,
+    };
+    let pose = CameraPose::lookat(mode, world_from_base.direct, world_from_view_node)
+        .map_err(camera_failure)?;
+    let (base_from_camera, _) = pose.relative_to(world_from_base.inverse, world_from_base.direct);
+    Ok((Dit::from_matrix(base_from_camera), pose))
+}
+
+/// The error number and message of refused camera parameters.
+fn camera_failure(error: CameraError) -> Failure {
+    (error.code(), error.to_string())
 }
 
 /// The hierarchy's form of a node type.
@@ -408,6 +752,95 @@ mod tests {
         assert!(!Dit::is_rigid_matrix(&matrix(&t)));
         let d = dit(&t);
         assert_eq!(d.inverse.x_axis.x, 0.5);
+    }
+
+    /// A hierarchy with a CAMERA (id 1) at (0, 0, 5) under WORLD and a
+    /// FREE view node (id 2) at the origin.
+    fn camera_and_view() -> (Nodes, NodeId, NodeId) {
+        let mut nodes = Nodes::default();
+        let camera = nodes
+            .hierarchy
+            .create(
+                NodeId::WORLD,
+                "camera",
+                NodeKind::Camera,
+                dit(&Transform3::translation(0.0, 0.0, 5.0)),
+            )
+            .unwrap();
+        let view = nodes
+            .hierarchy
+            .create(
+                NodeId::WORLD,
+                "view",
+                NodeKind::Free { scalable: false },
+                Dit::IDENTITY,
+            )
+            .unwrap();
+        for (id, node) in [(1, camera), (2, view)] {
+            nodes.by_id.insert(id, node);
+            nodes.ids.insert(node, id);
+        }
+        (nodes, camera, view)
+    }
+
+    #[test]
+    fn a_camera_without_parameters_has_the_default_ones() {
+        let (nodes, camera, _) = camera_and_view();
+        assert_eq!(nodes.camera_spec(camera), DEFAULT_CAMERA);
+        let parameters = camera_parameters(&DEFAULT_CAMERA).unwrap();
+        assert_eq!(
+            parameters.projection(),
+            Projection::Parallel {
+                window: Window {
+                    u_min: -1.0,
+                    u_max: 1.0,
+                    v_min: -1.0,
+                    v_max: 1.0
+                }
+            }
+        );
+        assert_eq!((parameters.near(), parameters.far()), (-1.0, 1.0));
+    }
+
+    #[test]
+    fn refreshed_cameras_follow_their_view_node() {
+        let (mut nodes, camera, view) = camera_and_view();
+        nodes.cameras.insert(
+            camera,
+            CameraSpec {
+                lookat: CameraLookat::Bubble {
+                    view_node: 2,
+                    azimuth: 0.0,
+                    elevation: 0.0,
+                    radius: 3.0,
+                },
+                ..DEFAULT_CAMERA
+            },
+        );
+        nodes.refresh_cameras();
+        // Bubble at (0, 0): on the view node's +z axis, 3 away, looking
+        // back at it with the view node's axes.
+        let at = |nodes: &mut Nodes| {
+            nodes
+                .hierarchy
+                .world_from_node(camera)
+                .unwrap()
+                .w_axis
+                .truncate()
+        };
+        assert_eq!(at(&mut nodes), DVec3::new(0.0, 0.0, 3.0));
+        // The view node moves to (1, 2, 0): the camera to (1, 2, 3).
+        nodes
+            .hierarchy
+            .set_free(view, dit(&Transform3::translation(1.0, 2.0, 0.0)))
+            .unwrap();
+        nodes.refresh_cameras();
+        assert_eq!(at(&mut nodes), DVec3::new(1.0, 2.0, 3.0));
+        // Without its view node the camera stays where it was.
+        nodes.by_id.remove(&2);
+        nodes.hierarchy.delete(view).unwrap();
+        nodes.refresh_cameras();
+        assert_eq!(at(&mut nodes), DVec3::new(1.0, 2.0, 3.0));
     }
 
     #[test]

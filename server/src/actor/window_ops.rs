@@ -1,6 +1,7 @@
 //! Window workstations on the actor's side.
 //!
-//! A window workstation is an ordinary [`Workstation`] whose display surface
+//! A window workstation is an ordinary
+//! [`Workstation`](crate::workstation::Workstation) whose display surface
 //! is also a window of the [`Display`] (see [`crate::window`]). The actor
 //! keeps the window's picture in step with the workstation's:
 //!
@@ -11,8 +12,9 @@
 //!   (`update_workstation`, `redraw_all_structures`, a change of display
 //!   update state). A picture equal to the one last sent is not sent again.
 //! - When the user resizes the window, the workstation's display surface
-//!   takes the new size ([`Workstation::resize_surface`]), the window is
-//!   redrawn, and the session that opened the workstation gets
+//!   takes the new size
+//!   ([`Workstation::resize_surface`](crate::workstation::Workstation::resize_surface)),
+//!   the window is redrawn, and the session that opened the workstation gets
 //!   [`Event::WorkstationResized`].
 //! - When the user closes the window, the workstation is closed and the
 //!   session that opened it gets [`Event::WorkstationClosed`]; closing the
@@ -26,7 +28,7 @@ use phigs_protocol::{ErrorCode, Event, ServerMessage};
 use super::apply::Failure;
 use super::{Actor, SessionId};
 use crate::window::{Display, Notice, WindowKey};
-use crate::workstation::{Picture, Workstation};
+use crate::workstation::Picture;
 
 /// The window of a window workstation and what it was last shown; dropping
 /// it closes the window.
@@ -107,10 +109,13 @@ impl Actor {
             .map(|(&id, _)| id)
             .collect();
         for id in due {
-            let Some(ws) = self.workstations.get(&id) else {
+            let Ok((mut drawer, ws)) = self.viewed(id) else {
                 continue;
             };
-            let picture = shown_picture(self, ws);
+            let picture = match ws.picture_shown() {
+                Some(picture) => picture.clone(),
+                None => drawer.draw(ws),
+            };
             let Some(window) = self.windows.get_mut(&id) else {
                 continue;
             };
@@ -173,13 +178,5 @@ impl Drop for WindowWorkstation {
     /// the actor stops.
     fn drop(&mut self) {
         self.display.close(self.key);
-    }
-}
-
-/// What `ws` shows: its kept picture, or the traversal of the store now.
-fn shown_picture(actor: &Actor, ws: &Workstation) -> Picture {
-    match ws.picture_shown() {
-        Some(picture) => picture.clone(),
-        None => actor.drawer().draw(ws),
     }
 }

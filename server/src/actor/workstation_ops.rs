@@ -13,6 +13,8 @@ use phigs_protocol::{
 };
 
 use super::apply::{bad_argument, ws_not_open, Failure, Outcome};
+use super::node_display;
+use super::node_ops::Nodes;
 use super::render_thread::RenderJob;
 use super::{Actor, SessionId};
 use crate::css::StructureStore;
@@ -190,13 +192,18 @@ impl Actor {
                 }))
             }
             Operation::InquireViewRepresentation { workstation, index } => {
-                let entry = *self.workstation(workstation)?.view_table().inquire(index)?;
+                let (drawer, ws) = self.viewed(workstation)?;
+                let entry = *ws.view_table().inquire(index)?;
+                let nodes = drawer.nodes;
+                if ws.view_camera(index).is_some() {
+                    nodes.refresh_cameras();
+                }
                 Ok(Outcome::Reply(Reply::ViewRepresentation {
                     workstation,
                     index,
                     update_pending: entry.pending,
-                    current: entry.current,
-                    requested: entry.requested,
+                    current: node_display::bound_view(nodes, ws, index, entry.current),
+                    requested: node_display::bound_view(nodes, ws, index, entry.requested),
                 }))
             }
             Operation::InquireRepresentation {
@@ -241,17 +248,18 @@ impl Actor {
                 workstation,
                 format,
             } => {
-                let ws = self.workstation(workstation)?;
+                let (mut drawer, ws) = self.viewed(workstation)?;
                 let picture = match ws.picture_shown() {
                     Some(picture) => picture.clone(),
-                    None => self.drawer().draw(ws),
+                    None => drawer.draw(ws),
+                };
+                let viewport = Viewport {
+                    width: ws.width,
+                    height: ws.height,
                 };
                 let job = RenderJob {
                     list: picture.list,
-                    viewport: Viewport {
-                        width: ws.width,
-                        height: ws.height,
-                    },
+                    viewport,
                     background: picture.background,
                     workstation,
                     format,
@@ -262,8 +270,8 @@ impl Actor {
                 Ok(Outcome::Deferred)
             }
             Operation::InquireTraversalTrace { workstation } => {
-                let ws = self.workstation(workstation)?;
-                let picture = self.drawer().draw(ws);
+                let (mut drawer, ws) = self.viewed(workstation)?;
+                let picture = drawer.draw(ws);
                 Ok(Outcome::Reply(Reply::Trace {
                     workstation,
                     text: picture.list.to_trace(),
@@ -356,12 +364,19 @@ impl Actor {
         Ok(Outcome::Done)
     }
 
-    /// What draws pictures: the store and the traversal depth limit.
-    pub(super) fn drawer(&self) -> Drawer<'_> {
-        Drawer {
+    /// Open workstation `id` with what draws its pictures.
+    pub(super) fn viewed(&mut self, id: i32) -> Result<(Drawer<'_>, &Workstation), Failure> {
+        let none_open = self.workstations.is_empty();
+        let ws = self
+            .workstations
+            .get(&id)
+            .ok_or_else(|| ws_not_open(id, none_open))?;
+        let drawer = Drawer {
             store: &self.store,
+            nodes: &mut self.nodes,
             max_depth: self.limits.max_execute_depth,
-        }
+        };
+        Ok((drawer, ws))
     }
 
     /// Open workstation `id`, to change, with what draws its pictures and
@@ -374,6 +389,7 @@ impl Actor {
             .ok_or_else(|| ws_not_open(id, none_open))?;
         let drawer = Drawer {
             store: &self.store,
+            nodes: &mut self.nodes,
             max_depth: self.limits.max_execute_depth,
         };
         Ok((drawer, ws, self.model_version))
@@ -381,7 +397,7 @@ impl Actor {
 
     /// `update_workstation` (PERFORM) and `redraw_all_structures`.
     fn regenerate(&mut self, id: i32) -> Result<(), Failure> {
-        let (drawer, ws, version) = self.drawing(id)?;
+        let (mut drawer, ws, version) = self.drawing(id)?;
         ws.regenerate(|ws| drawer.draw(ws), version);
         self.window_regenerated(id);
         Ok(())
@@ -393,14 +409,14 @@ impl Actor {
         deferral: DeferralMode,
         modification: ModificationMode,
     ) -> Result<(), Failure> {
-        let (drawer, ws, version) = self.drawing(id)?;
+        let (mut drawer, ws, version) = self.drawing(id)?;
         ws.set_display_update_state(deferral, modification, |ws| drawer.draw(ws), version);
         self.window_regenerated(id);
         Ok(())
     }
 
     fn inquire_display_update_state(&mut self, id: i32) -> Result<Outcome, Failure> {
-        let (drawer, ws, version) = self.drawing(id)?;
+        let (mut drawer, ws, version) = self.drawing(id)?;
         let visual_state = ws.visual_state(|ws| drawer.draw(ws), version);
         Ok(Outcome::Reply(Reply::DisplayUpdateState {
             workstation: id,
@@ -412,21 +428,26 @@ impl Actor {
     }
 }
 
-/// Draws workstation pictures from the structure store.
+/// Draws workstation pictures from the structure store and the data
+/// hierarchy.
 pub(super) struct Drawer<'a> {
     store: &'a StructureStore,
+    /// The hierarchy: mutable because reading global transforms brings
+    /// them up to date and cameras are refreshed before they are read.
+    nodes: &'a mut Nodes,
     max_depth: u32,
 }
 
 impl Drawer<'_> {
-    /// The picture traversal of `ws`'s posted structures makes from the
-    /// store and the workstation's tables as they are now.
-    pub(super) fn draw(&self, ws: &Workstation) -> Picture {
-        let roots = ws.traversal_roots();
+    /// The picture traversal of what `ws` has posted (structures and node
+    /// branches, see [`node_display`]) makes from the store, the hierarchy
+    /// and the workstation's tables as they are now.
+    pub(super) fn draw(&mut self, ws: &Workstation) -> Picture {
+        let (roots, tables) = node_display::node_scene(self.nodes, ws);
         Picture {
-            list: traverse::traverse(self.store, &roots, ws, self.max_depth),
+            list: traverse::traverse_roots(self.store, &roots, &tables, self.max_depth),
             background: ws.colours.background(),
-            surface_empty: roots.is_empty(),
+            surface_empty: ws.nothing_posted(),
         }
     }
 }

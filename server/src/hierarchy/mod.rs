@@ -22,6 +22,7 @@
 //! [`Hierarchy::instance_global`]).
 
 pub mod camera;
+mod display;
 mod dit;
 mod dock;
 mod edit;
@@ -43,6 +44,7 @@ pub mod urdf;
 
 use std::collections::HashMap;
 
+pub use display::{PlacedFigure, PlacedLight};
 pub use dit::Dit;
 pub use node::{JointKind, NodeId, NodeKind};
 pub use transient::TransientValue;

@@ -412,8 +412,13 @@ fn transient_free_variable() {
         DVec3::new(1.0, 0.0, 2.0),
     );
     assert_point(origin(&mut h, tip), DVec3::new(0.0, 0.0, 2.0));
+    assert_eq!(
+        h.transient_value(body).unwrap(),
+        Some(TransientValue::Variable(translation(1.0, 0.0, 0.0)))
+    );
     h.transient_validate(body).unwrap();
     assert_point(origin(&mut h, tip), DVec3::new(1.0, 0.0, 2.0));
+    assert_eq!(h.transient_value(body).unwrap(), None);
 }
 
 #[test]

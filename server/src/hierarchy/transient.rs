@@ -107,6 +107,15 @@ impl Hierarchy {
         Ok(())
     }
 
+    /// The transient value the node holds, if any.
+    pub fn transient_value(&self, node: NodeId) -> Result<Option<TransientValue>, HierarchyError> {
+        let index = self.index(node)?;
+        Ok(self.transient.values.get(&index).map(|value| match *value {
+            Value::Dof(q) => TransientValue::Dof(q),
+            Value::Variable(variable, _) => TransientValue::Variable(variable.to_dit()),
+        }))
+    }
+
     /// The nodes holding a transient value.
     pub fn transient_nodes(&self) -> Vec<NodeId> {
         let mut nodes: Vec<NodeId> = self

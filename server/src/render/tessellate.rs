@@ -88,6 +88,11 @@
 //! the workstation transformation), after lighting and before
 //! highlighting's inversion.
 //!
+//! Recolouring: an item with a [`DrawItem::recolour`] (a FIGURE node's
+//! transient state) has every vertex of every triangle it makes in that
+//! colour, whatever lighting, depth cueing, highlighting, vertex, facet,
+//! pattern or cell colours would have made it.
+//!
 //! Colours are the items' RGB with alpha 1 (pattern cells and cell array
 //! cells have their own). Geometry with non-finite
 //! coordinates is dropped: a marker, a segment, or a whole fill area.
@@ -247,6 +252,7 @@ impl<'a> ItemTessellator<'a> {
             workstation,
         };
         std::mem::swap(vertices, &mut self.out.vertices);
+        let first_vertex = self.out.vertices.len();
         self.out.depth = DepthPlane::default();
         let initial = Surface::default();
         let surface = self.surfaces.get(item.surface as usize).unwrap_or(&initial);
@@ -258,6 +264,11 @@ impl<'a> ItemTessellator<'a> {
         };
         self.out.item(item, world_from_model, &projection);
         self.out.area_shading = None;
+        if let Some([r, g, b]) = item.recolour {
+            for vertex in &mut self.out.vertices[first_vertex..] {
+                vertex.colour = [r, g, b, 1.0];
+            }
+        }
         std::mem::swap(vertices, &mut self.out.vertices);
     }
 }
@@ -2200,5 +2211,64 @@ mod tests {
         assert_eq!(image.pixel(37, 62), BLUE);
         assert_eq!(image.pixel(62, 62), WHITE);
         assert_eq!(drawn(&frame), grid(25..=74, 25..=74));
+    }
+
+    #[test]
+    fn a_recoloured_item_is_drawn_in_its_recolour_throughout() {
+        const ORANGE_F: [f32; 3] = [1.0, 0.5, 0.0];
+        // 0.5 x 255 = 127.5 rounds to 128.
+        const ORANGE: [u8; 4] = [255, 128, 0, 255];
+        // A highlighted red square with a blue edge, a cell array of four
+        // colours and a marker: every vertex of each in orange.
+        let mut square = edged_square(3.0);
+        square.highlighted = true;
+        let cells = item(
+            Primitive::CellArray {
+                corners: points(&[(0.0, 0.2), (0.2, 0.0), (0.2, 0.2)]),
+                columns: 2,
+                rows: 2,
+                colours: Arc::new(
+                    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0; 3]]
+                        .map(rgb)
+                        .to_vec(),
+                ),
+            },
+            [1.0, 0.0, 0.0],
+        );
+        let marker = item(
+            Primitive::Polymarker {
+                points: points(&[(0.905, 0.905)]),
+                marker_type: 2,
+                size: 5.0,
+            },
+            [0.0, 1.0, 0.0],
+        );
+        let recoloured: Vec<DrawItem> = [square, cells, marker]
+            .into_iter()
+            .map(|mut item| {
+                item.recolour = Some(ORANGE_F);
+                item
+            })
+            .collect();
+        let frame = scene(recoloured);
+        assert!(!frame.vertices.is_empty());
+        assert!(frame
+            .vertices
+            .iter()
+            .all(|v| v.colour == [1.0, 0.5, 0.0, 1.0]));
+        let image = render(&frame);
+        // Interior (50, 50), left edge (24, 50), cells at (5, 95) and
+        // (15, 85) (world (0.055, 0.045) and (0.155, 0.145)), marker centre
+        // device (90.5, 90.5): pixel (90, 9).
+        for (x, y) in [(50, 50), (24, 50), (5, 95), (15, 85), (90, 9)] {
+            assert_eq!(image.pixel(x, y), ORANGE, "pixel ({x}, {y})");
+        }
+
+        // Beside it, an item without a recolour keeps its own colours.
+        let frame = scene(vec![solid_square()]);
+        assert!(frame
+            .vertices
+            .iter()
+            .all(|v| v.colour == [1.0, 0.0, 0.0, 1.0]));
     }
 }

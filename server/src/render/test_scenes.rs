@@ -205,6 +205,7 @@ pub(crate) fn item(primitive: Primitive, rgb: [f32; 3]) -> DrawItem {
         },
         executed_by: DrawItem::POSTED_ROOT,
         surface: 0,
+        recolour: None,
     }
 }
 

@@ -65,6 +65,8 @@
 //! the same three prefixed `back_` for the back face, `back_style=STYLE`,
 //! `back_colour=C back_rgb=(R,G,B)`, `lights={I,...}` (the active light sources),
 //! `culling=back_faces|front_faces`, `distinguishing=yes`, `depth_cue=I`.
+//! Last, an item drawn in one colour throughout (a FIGURE node's transient
+//! state) ends its line with ` recolour=(R,G,B)`.
 
 use std::fmt::Write as _;
 use std::sync::Arc;
@@ -217,6 +219,10 @@ pub struct DrawItem {
     /// faces, lights, culling, depth cue): an index into
     /// [`DrawList::surfaces`].
     pub surface: u32,
+    /// The colour every vertex of the item is drawn in, whatever its own
+    /// colours, lighting, depth cueing and highlighting would make it (the
+    /// transient state of a FIGURE node); `None` draws its own colours.
+    pub recolour: Option<[f32; 3]>,
 }
 
 /// One step of a pick path.
@@ -646,6 +652,9 @@ impl DrawList {
         if let Some(surface) = self.surfaces.get(item.surface as usize) {
             surface.write_trace(out);
         }
+        if let Some([r, g, b]) = item.recolour {
+            let _ = write!(out, " recolour=({},{},{})", num(r), num(g), num(b));
+        }
     }
 }
 
@@ -732,6 +741,7 @@ mod tests {
             },
             executed_by: 0,
             surface: 0,
+            recolour: None,
         }
     }
 

@@ -3,7 +3,12 @@
 //! Posted structures are traversed in priority order, lowest first, equal
 //! priorities in posting order, so later items draw over earlier ones. The
 //! traversal state list ([`TraversalState`]) starts at the PHIGS defaults
-//! for every posted root. `execute_structure` gives the child a copy of the
+//! for every posted root. A root may also be a structure network placed in
+//! the world ([`Root`]: a FIGURE node of a posted node branch), whose
+//! composite modelling transforms are then the placement times those the
+//! network sets up as if it were posted, and whose items may be drawn in
+//! one colour throughout ([`DrawItem::recolour`]: a transient state).
+//! `execute_structure` gives the child a copy of the
 //! state with its global transform set to the parent's composite transform
 //! and its local transform to identity, traverses the child, and goes on
 //! with the parent's own state: nothing set inside a child leaks back to its
@@ -47,6 +52,7 @@ use crate::workstation::description::{
 };
 use std::sync::Arc;
 
+use glam::Mat4;
 use phigs_protocol::{
     Aspect, EdgeBundle, EdgeFlag, GeneralColour, InteriorBundle, InteriorStyle, NameFilter,
     PolylineBundle, PolymarkerBundle, TextBundle, TextPrecision,
@@ -67,8 +73,33 @@ pub use state::{
 pub use surface::{Side, Surface, SurfaceState};
 pub use tables::WorkstationTables;
 
-/// Traverses `roots` (already in drawing order) for the workstation whose
-/// tables are `tables` and returns their draw list.
+/// One root of a traversal: a structure network, where it is placed in
+/// the world and the colour it is drawn in, if one colour throughout.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Root {
+    /// The root structure.
+    pub structure: i32,
+    /// Premultiplies every composite modelling transform the network sets
+    /// up (identity for a posted structure).
+    pub world_from_root: Mat4,
+    /// The colour every primitive of the network is drawn in, when set
+    /// (see [`DrawItem::recolour`]).
+    pub recolour: Option<[f32; 3]>,
+}
+
+impl Root {
+    /// A posted structure: in place, in its own colours.
+    pub fn posted(structure: i32) -> Self {
+        Self {
+            structure,
+            world_from_root: Mat4::IDENTITY,
+            recolour: None,
+        }
+    }
+}
+
+/// Traverses the posted structures `roots` (already in drawing order) for
+/// the workstation whose tables are `tables` and returns their draw list.
 ///
 /// `execute_structure` nesting deeper than `max_depth` is not followed (it
 /// cannot be cyclic, since the store refuses cycles; the bound keeps the
@@ -79,6 +110,17 @@ pub fn traverse<T: WorkstationTables + ?Sized>(
     tables: &T,
     max_depth: u32,
 ) -> DrawList {
+    let roots: Vec<Root> = roots.iter().map(|&root| Root::posted(root)).collect();
+    traverse_roots(store, &roots, tables, max_depth)
+}
+
+/// [`traverse`] for roots that may be placed and recoloured.
+pub fn traverse_roots<T: WorkstationTables + ?Sized>(
+    store: &StructureStore,
+    roots: &[Root],
+    tables: &T,
+    max_depth: u32,
+) -> DrawList {
     let mut traverser = Traverser {
         store,
         tables,
@@ -86,16 +128,19 @@ pub fn traverse<T: WorkstationTables + ?Sized>(
         list: DrawList::default(),
         views_used: vec![0],
         last_view: (0, 0),
+        recolour: None,
     };
     // Sizing the list first saves copying it as it grows, which costs more
     // than counting.
     let primitives = roots
         .iter()
-        .map(|&root| count_primitives(store, root, max_depth))
+        .map(|root| count_primitives(store, root.structure, max_depth))
         .fold(0usize, usize::saturating_add);
     traverser.list.items.reserve(primitives);
-    for &root in roots {
-        traverser.structure(root, TraversalState::default(), DrawItem::POSTED_ROOT, 0);
+    for root in roots {
+        traverser.recolour = root.recolour;
+        let state = TraversalState::placed(root.world_from_root);
+        traverser.structure(root.structure, state, DrawItem::POSTED_ROOT, 0);
     }
     let Traverser {
         mut list,
@@ -260,6 +305,8 @@ struct Traverser<'a, T: ?Sized> {
     views_used: Vec<i32>,
     /// The last view index looked up and the index it resolved to.
     last_view: (i32, i32),
+    /// The recolour of the root being traversed.
+    recolour: Option<[f32; 3]>,
 }
 
 impl<T: WorkstationTables + ?Sized> Traverser<'_, T> {
@@ -432,6 +479,7 @@ impl<T: WorkstationTables + ?Sized> Traverser<'_, T> {
             element,
             executed_by,
             surface,
+            recolour: self.recolour,
         });
     }
 

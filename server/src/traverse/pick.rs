@@ -210,6 +210,7 @@ mod tests {
             },
             executed_by: DrawItem::POSTED_ROOT,
             surface: 0,
+            recolour: None,
         }
     }
 

@@ -97,6 +97,9 @@ pub struct TraversalState {
     pub surface: SurfaceState,
     local: Mat4,
     global: Mat4,
+    /// Where the traversal root's network is placed in the world (a FIGURE
+    /// node's `world_from_node`; identity for a posted structure).
+    world_from_root: Mat4,
     world_from_model: Mat4,
     clip_volume: ClipVolume,
     inherited_clip_volume: ClipVolume,
@@ -474,6 +477,7 @@ impl Default for TraversalState {
             surface: SurfaceState::default(),
             local: Mat4::IDENTITY,
             global: Mat4::IDENTITY,
+            world_from_root: Mat4::IDENTITY,
             world_from_model: Mat4::IDENTITY,
             clip_volume: ClipVolume::default(),
             inherited_clip_volume: ClipVolume::default(),
@@ -482,7 +486,19 @@ impl Default for TraversalState {
 }
 
 impl TraversalState {
-    /// The composite modelling transform, global times local.
+    /// The state a root whose network is placed by `world_from_root` starts
+    /// with: the initial values, the composite modelling transform being
+    /// `world_from_root` times the one the network sets up.
+    pub fn placed(world_from_root: Mat4) -> Self {
+        Self {
+            world_from_root,
+            world_from_model: world_from_root,
+            ..Self::default()
+        }
+    }
+
+    /// The composite modelling transform: the root's placement times global
+    /// times local.
     pub fn world_from_model(&self) -> Mat4 {
         self.world_from_model
     }
@@ -517,7 +533,7 @@ impl TraversalState {
     /// `restore_modelling_clipping_volume` goes back to is the current one.
     pub fn for_child(&self) -> Self {
         Self {
-            global: self.world_from_model,
+            global: self.composite(),
             local: Mat4::IDENTITY,
             inherited_clip_volume: self.clip_volume.clone(),
             ..self.clone()
@@ -611,11 +627,11 @@ impl TraversalState {
                     CompositionType::Postconcatenate => **matrix * self.local,
                     CompositionType::Replace => **matrix,
                 };
-                self.world_from_model = self.global * self.local;
+                self.world_from_model = self.placed_composite();
             }
             Element::GlobalTransformation3(matrix) => {
                 self.global = **matrix;
-                self.world_from_model = self.global * self.local;
+                self.world_from_model = self.placed_composite();
             }
             Element::ModellingClippingVolume3(operator, half_spaces) => {
                 let volume = ClipVolume::from_half_spaces(half_spaces, self.world_from_model);
@@ -656,6 +672,20 @@ impl TraversalState {
             Element::FaceCullingMode(mode) => self.surface.culling = *mode,
             Element::FaceDistinguishingMode(mode) => self.surface.distinguishing = *mode,
             Element::DepthCueIndex(index) => self.surface.depth_cue_index = *index,
+        }
+    }
+
+    /// Global times local: the composite the network itself sets up.
+    fn composite(&self) -> Mat4 {
+        self.global * self.local
+    }
+
+    /// The composite placed by the root's placement.
+    fn placed_composite(&self) -> Mat4 {
+        if self.world_from_root == Mat4::IDENTITY {
+            self.composite()
+        } else {
+            self.world_from_root * self.composite()
         }
     }
 }

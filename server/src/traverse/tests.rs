@@ -1298,7 +1298,7 @@ fn a_draw_item_is_small() {
     // The draw list of a big store is mostly items: their size is most of
     // the traversal's memory traffic. (A fill area's pattern, boxed, took
     // it from 120 to 128 bytes.)
-    assert!(std::mem::size_of::<DrawItem>() <= 128);
+    assert!(std::mem::size_of::<DrawItem>() <= 128, "{}", std::mem::size_of::<DrawItem>());
 }
 
 #[test]
@@ -1426,4 +1426,67 @@ fn pattern_attributes_start_at_the_phigs_defaults() {
     assert_eq!(state.pattern.size, [1.0, 1.0]);
     assert_eq!(state.pattern.reference_point, Vec3::ZERO);
     assert_eq!(state.pattern.vectors, [Vec3::X, Vec3::Y]);
+}
+
+#[test]
+fn a_placed_root_premultiplies_what_its_network_sets_up() {
+    // Structure 1 sets a global transform (scale 2) and a local one
+    // (translate x by 1), draws, then executes 2, which draws at its
+    // parent's composite. Placed by T(0, 5, 0) and recoloured.
+    let scale = Mat4::from_scale(Vec3::splat(2.0));
+    let translate = Mat4::from_translation(Vec3::X);
+    let store = store_with(&[
+        (
+            1,
+            vec![
+                Element::GlobalTransformation3(Box::new(scale)),
+                Element::LocalTransformation3(Box::new(translate), CompositionType::Replace),
+                clip_volume(
+                    ClipOperator::Replace,
+                    vec![half_space([0.0, 0.0, 0.0], [1.0, 0.0, 0.0])],
+                ),
+                clip_on(),
+                line(),
+                Element::ExecuteStructure(2),
+            ],
+        ),
+        (2, vec![marker()]),
+    ]);
+    let world_from_root = Mat4::from_translation(Vec3::new(0.0, 5.0, 0.0));
+    let roots = [
+        Root::posted(1),
+        Root {
+            structure: 1,
+            world_from_root,
+            recolour: Some([1.0, 0.5, 0.0]),
+        },
+    ];
+    let list = traverse_roots(&store, &roots, &Tables::default(), 16);
+    assert_eq!(list.items.len(), 4);
+    let composite = scale * translate;
+    for (item, placement, recolour) in [
+        (&list.items[0], Mat4::IDENTITY, None),
+        (&list.items[1], Mat4::IDENTITY, None),
+        (&list.items[2], world_from_root, Some([1.0, 0.5, 0.0])),
+        (&list.items[3], world_from_root, Some([1.0, 0.5, 0.0])),
+    ] {
+        assert_eq!(list.world_from_model(item), placement * composite);
+        assert_eq!(item.recolour, recolour);
+    }
+    // The line at model (0, 0, 0): world (2, 0, 0), placed (2, 5, 0).
+    let placed_origin = list.world_from_model(&list.items[2]).transform_point3(Vec3::ZERO);
+    assert_eq!(placed_origin, Vec3::new(2.0, 5.0, 0.0));
+    // The clipping plane x >= 0 in modelling coordinates is x >= 2 in the
+    // world, placed or not (the placement moves along y): (1, 0, 0, -2).
+    assert_planes(&list.items[0], &[Vec4::new(1.0, 0.0, 0.0, -2.0)]);
+    assert_planes(&list.items[2], &[Vec4::new(1.0, 0.0, 0.0, -2.0)]);
+    // Only the recoloured items say so in the trace.
+    let trace = list.to_trace();
+    let lines: Vec<&str> = trace.lines().collect();
+    assert!(!lines[0].contains("recolour"));
+    assert!(lines[2].ends_with(" recolour=(1.0000,0.5000,0.0000)"));
+}
+#[test]
+fn zz_sizes() {
+    println!("prim {} colour {} names {} clip {} path {}", std::mem::size_of::<Primitive>(), std::mem::size_of::<Colour>(), std::mem::size_of::<NameSet>(), std::mem::size_of::<ClipVolume>(), std::mem::size_of::<PathStep>());
 }

@@ -29,6 +29,23 @@
 //! references moves its postings to the new identifier
 //! ([`Workstation::rename_structure`], NIST 02.01.03.02/03).
 //!
+//! Node branches of the data hierarchy are posted in the same list
+//! ([`Workstation::post_node`]): they take their place among the posted
+//! structures by priority, equal priorities in posting order across
+//! structures and nodes alike, and re-posting a branch is unposting and
+//! posting it again. `unpost_all_structures` leaves them posted. A posting
+//! names the node itself, not the application's identifier, so a deleted
+//! node's posting shows nothing and never shows a node created later under
+//! the same identifier ([`Workstation::retain_nodes`] drops such postings).
+//!
+//! # Nodes on the workstation
+//!
+//! A view other than view 0 may be bound to a CAMERA node
+//! ([`Workstation::bind_view_camera`]): it is then drawn with the camera's
+//! matrices in place of its orientation and mapping. Transient states of
+//! posted figures are shown by default, in orange (1, 0.5, 0)
+//! ([`Workstation::transient_display`]).
+//!
 //! # Display update state
 //!
 //! The deferral mode says when the picture is brought up to date, the
@@ -87,6 +104,8 @@ pub use lights::{DepthCueTable, LightTable};
 pub use pick::{PickDevice, PickDevices, PICK_DEVICES};
 pub use views::{ViewEntry, ViewTable, WorkstationTransform};
 
+use std::collections::BTreeMap;
+
 use phigs_protocol::{
     DeferralMode, EdgeBundle, ErrorCode, FilterKind, HlhsrMode, InteriorBundle, Limits3,
     ModificationMode, NameFilter, Pattern, PolylineBundle, PolymarkerBundle, PostedStructure,
@@ -95,6 +114,7 @@ use phigs_protocol::{
 };
 
 use crate::checks;
+use crate::hierarchy::NodeId;
 use crate::traverse::DrawList;
 
 /// Why a workstation function was refused: its error number and a message
@@ -148,13 +168,44 @@ pub struct Workstation {
     shown: Option<Shown>,
     postings: Vec<Posting>,
     next_posting: u64,
+    view_cameras: BTreeMap<i32, NodeId>,
+    transient_display: TransientDisplay,
+}
+
+/// What a posting shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Posted {
+    /// A posted structure.
+    Structure(i32),
+    /// A posted node branch, by its root.
+    Node(NodeId),
 }
 
 #[derive(Clone, Copy, Debug)]
 struct Posting {
-    structure: i32,
+    posted: Posted,
     priority: f32,
     order: u64,
+}
+
+/// Whether and how a workstation shows the transient states of posted
+/// figures.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TransientDisplay {
+    /// Whether transient states are shown.
+    pub show: bool,
+    /// The colour they are drawn in.
+    pub colour: [f32; 3],
+}
+
+impl Default for TransientDisplay {
+    /// Shown, in orange.
+    fn default() -> Self {
+        Self {
+            show: true,
+            colour: [1.0, 0.5, 0.0],
+        }
+    }
 }
 
 impl Workstation {
@@ -180,6 +231,8 @@ impl Workstation {
             shown: None,
             postings: Vec::new(),
             next_posting: 0,
+            view_cameras: BTreeMap::new(),
+            transient_display: TransientDisplay::default(),
         }
     }
 
@@ -189,9 +242,69 @@ impl Workstation {
     /// [0, 1]); a structure already posted gets the new priority and counts
     /// as posted last among equal priorities.
     pub fn post(&mut self, structure: i32, priority: f32) {
-        self.unpost(structure);
+        self.insert_posting(Posted::Structure(structure), priority);
+    }
+
+    /// Removes `structure` from the posted list; returns whether it was there.
+    pub fn unpost(&mut self, structure: i32) -> bool {
+        self.remove_posting(Posted::Structure(structure))
+    }
+
+    /// Removes every posted structure from the posted list; posted node
+    /// branches stay.
+    pub fn unpost_all(&mut self) {
+        self.postings
+            .retain(|p| !matches!(p.posted, Posted::Structure(_)));
+    }
+
+    /// Posts the node branch rooted at `node` with `priority` (the caller
+    /// has checked it is in [0, 1]), as [`Workstation::post`] posts a
+    /// structure.
+    pub fn post_node(&mut self, node: NodeId, priority: f32) {
+        self.insert_posting(Posted::Node(node), priority);
+    }
+
+    /// Removes the node branch rooted at `node` from the posted list;
+    /// returns whether it was there.
+    pub fn unpost_node(&mut self, node: NodeId) -> bool {
+        self.remove_posting(Posted::Node(node))
+    }
+
+    /// Keeps only the posted node branches and view camera bindings whose
+    /// node `alive` says still exists.
+    pub fn retain_nodes(&mut self, alive: impl Fn(NodeId) -> bool) {
+        self.postings.retain(|p| match p.posted {
+            Posted::Node(node) => alive(node),
+            Posted::Structure(_) => true,
+        });
+        self.view_cameras.retain(|_, node| alive(*node));
+    }
+
+    /// The posted node branches in traversal order, with their priorities.
+    pub fn posted_nodes(&self) -> Vec<(NodeId, f32)> {
+        self.postings
+            .iter()
+            .filter_map(|p| match p.posted {
+                Posted::Node(node) => Some((node, p.priority)),
+                Posted::Structure(_) => None,
+            })
+            .collect()
+    }
+
+    /// Whether nothing, structure or node branch, is posted.
+    pub fn nothing_posted(&self) -> bool {
+        self.postings.is_empty()
+    }
+
+    /// Everything posted, structures and node branches, in traversal order.
+    pub fn posted(&self) -> Vec<Posted> {
+        self.postings.iter().map(|p| p.posted).collect()
+    }
+
+    fn insert_posting(&mut self, posted: Posted, priority: f32) {
+        self.remove_posting(posted);
         let posting = Posting {
-            structure,
+            posted,
             priority,
             order: self.next_posting,
         };
@@ -202,16 +315,10 @@ impl Workstation {
         self.postings.insert(at, posting);
     }
 
-    /// Removes `structure` from the posted list; returns whether it was there.
-    pub fn unpost(&mut self, structure: i32) -> bool {
+    fn remove_posting(&mut self, posted: Posted) -> bool {
         let before = self.postings.len();
-        self.postings.retain(|p| p.structure != structure);
+        self.postings.retain(|p| p.posted != posted);
         before != self.postings.len()
-    }
-
-    /// Empties the posted list.
-    pub fn unpost_all(&mut self) {
-        self.postings.clear();
     }
 
     /// What deleting `structure` from the structure store does to the
@@ -229,30 +336,106 @@ impl Workstation {
         if old == new {
             return;
         }
-        let Some(at) = self.postings.iter().position(|p| p.structure == old) else {
+        let (old, new) = (Posted::Structure(old), Posted::Structure(new));
+        let Some(at) = self.postings.iter().position(|p| p.posted == old) else {
             return;
         };
-        if self.postings.iter().any(|p| p.structure == new) {
+        if self.postings.iter().any(|p| p.posted == new) {
             self.postings.remove(at);
         } else {
-            self.postings[at].structure = new;
+            self.postings[at].posted = new;
         }
     }
 
-    /// The posted list in traversal order, for `inquire_posted_structures`.
+    /// The posted structures in traversal order, for
+    /// `inquire_posted_structures`.
     pub fn posted_structures(&self) -> Vec<PostedStructure> {
         self.postings
             .iter()
-            .map(|p| PostedStructure {
-                structure: p.structure,
-                priority: p.priority,
+            .filter_map(|p| match p.posted {
+                Posted::Structure(structure) => Some(PostedStructure {
+                    structure,
+                    priority: p.priority,
+                }),
+                Posted::Node(_) => None,
             })
             .collect()
     }
 
     /// Posted structure identifiers in traversal order.
     pub fn traversal_roots(&self) -> Vec<i32> {
-        self.postings.iter().map(|p| p.structure).collect()
+        self.postings
+            .iter()
+            .filter_map(|p| match p.posted {
+                Posted::Structure(structure) => Some(structure),
+                Posted::Node(_) => None,
+            })
+            .collect()
+    }
+
+    // Nodes on the workstation.
+
+    /// Binds view `index` to the CAMERA node `camera` (the caller has
+    /// checked it is one), or unbinds it (`None`): error 115 for an index
+    /// below 1 (view 0 cannot be bound), 150 beyond the view table.
+    pub fn bind_view_camera(&mut self, index: i32, camera: Option<NodeId>) -> Result<(), Refusal> {
+        Self::check_bindable_view(index)?;
+        match camera {
+            Some(camera) => self.view_cameras.insert(index, camera),
+            None => self.view_cameras.remove(&index),
+        };
+        Ok(())
+    }
+
+    /// Error 115 for a view index below 1, 150 beyond the view table: the
+    /// views that cannot be bound to a camera.
+    pub fn check_bindable_view(index: i32) -> Result<(), Refusal> {
+        if index < 1 {
+            return Err((
+                ErrorCode::VIEW_INDX_LT_1,
+                format!("view index {index} is less than one; view 0 cannot be bound to a camera"),
+            ));
+        }
+        if usize::try_from(index).map_or(true, |i| i >= description::VIEW_TABLE_SIZE) {
+            return Err((
+                ErrorCode::MAX_VIEW,
+                format!(
+                    "view index {index} is beyond the view table, which has indices 0 to {}",
+                    description::VIEW_TABLE_SIZE - 1
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The CAMERA node view `index` is bound to.
+    pub fn view_camera(&self, index: i32) -> Option<NodeId> {
+        self.view_cameras.get(&index).copied()
+    }
+
+    /// The views bound to CAMERA nodes, by view index ascending.
+    pub fn view_cameras(&self) -> impl Iterator<Item = (i32, NodeId)> + '_ {
+        self.view_cameras
+            .iter()
+            .map(|(&index, &node)| (index, node))
+    }
+
+    /// Whether and how transient states are shown.
+    pub fn transient_display(&self) -> TransientDisplay {
+        self.transient_display
+    }
+
+    /// Sets whether and in which colour transient states are shown; error
+    /// 118 for a colour component outside [0, 1].
+    pub fn set_transient_display(&mut self, show: bool, colour: [f32; 3]) -> Result<(), Refusal> {
+        if !colour.iter().all(|c| (0.0..=1.0).contains(c)) {
+            return Err((
+                ErrorCode::BAD_COLR,
+                format!("colour {colour:?} has a component outside [0, 1]"),
+            ));
+        }
+        self.transient_display = TransientDisplay { show, colour };
+        Ok(())
     }
 
     // Tables, as traversal reads them.
@@ -583,7 +766,7 @@ impl Workstation {
     pub fn surface_empty(&self) -> bool {
         match &self.shown {
             Some(shown) => shown.picture.surface_empty,
-            None => self.postings.is_empty(),
+            None => self.nothing_posted(),
         }
     }
 

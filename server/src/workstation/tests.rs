@@ -340,3 +340,113 @@ fn a_resized_surface_takes_what_covered_the_whole_old_one() {
         Some(ErrorCode::BAD_WS_VIEWPORT)
     );
 }
+
+/// A node identifier for posting tests (the workstation never looks nodes
+/// up).
+fn node(index: u32) -> NodeId {
+    NodeId {
+        index,
+        generation: 0,
+    }
+}
+
+#[test]
+fn node_branches_share_the_posted_list_with_structures() {
+    let mut ws = Workstation::offscreen(8, 8);
+    ws.post(1, 0.5);
+    ws.post_node(node(7), 0.5);
+    ws.post(2, 0.2);
+    ws.post_node(node(8), 0.9);
+    use Posted::{Node, Structure};
+    assert_eq!(
+        ws.posted(),
+        vec![Structure(2), Structure(1), Node(node(7)), Node(node(8))]
+    );
+    // Re-posting the branch at 0.5 makes it the most recent 0.5 again;
+    // re-posting structure 1 then puts it after the branch.
+    ws.post_node(node(7), 0.5);
+    ws.post(1, 0.5);
+    assert_eq!(
+        ws.posted(),
+        vec![Structure(2), Node(node(7)), Structure(1), Node(node(8))]
+    );
+    assert_eq!(ws.posted_nodes(), vec![(node(7), 0.5), (node(8), 0.9)]);
+    assert_eq!(ws.traversal_roots(), vec![2, 1]);
+    assert_eq!(ws.posted_structures().len(), 2);
+    // Unposting all structures leaves the branches; they keep the surface
+    // from being empty.
+    ws.unpost_all();
+    assert_eq!(ws.posted(), vec![Node(node(7)), Node(node(8))]);
+    assert!(!ws.surface_empty());
+    assert!(ws.unpost_node(node(7)));
+    assert!(!ws.unpost_node(node(7)));
+    assert!(!ws.unpost(7));
+    assert_eq!(ws.posted(), vec![Node(node(8))]);
+}
+
+#[test]
+fn postings_and_bindings_of_deleted_nodes_are_dropped() {
+    let mut ws = Workstation::offscreen(8, 8);
+    ws.post_node(node(1), 0.5);
+    ws.post_node(node(2), 0.5);
+    ws.post(3, 0.5);
+    ws.bind_view_camera(1, Some(node(4))).unwrap();
+    ws.bind_view_camera(2, Some(node(5))).unwrap();
+    ws.retain_nodes(|n| n != node(1) && n != node(4));
+    assert_eq!(
+        ws.posted(),
+        vec![Posted::Node(node(2)), Posted::Structure(3)]
+    );
+    assert_eq!(ws.view_camera(1), None);
+    assert_eq!(ws.view_cameras().collect::<Vec<_>>(), vec![(2, node(5))]);
+}
+
+#[test]
+fn view_camera_bindings_are_checked() {
+    let mut ws = Workstation::offscreen(8, 8);
+    assert_eq!(
+        code(ws.bind_view_camera(0, Some(node(1)))),
+        Some(ErrorCode::VIEW_INDX_LT_1)
+    );
+    assert_eq!(
+        code(ws.bind_view_camera(-2, None)),
+        Some(ErrorCode::VIEW_INDX_LT_1)
+    );
+    assert_eq!(
+        code(ws.bind_view_camera(32, Some(node(1)))),
+        Some(ErrorCode::MAX_VIEW)
+    );
+    ws.bind_view_camera(31, Some(node(1))).unwrap();
+    assert_eq!(ws.view_camera(31), Some(node(1)));
+    ws.bind_view_camera(31, None).unwrap();
+    assert_eq!(ws.view_camera(31), None);
+}
+
+#[test]
+fn transient_states_show_in_orange_until_set_otherwise() {
+    let mut ws = Workstation::offscreen(8, 8);
+    assert_eq!(
+        ws.transient_display(),
+        TransientDisplay {
+            show: true,
+            colour: [1.0, 0.5, 0.0]
+        }
+    );
+    assert_eq!(
+        code(ws.set_transient_display(false, [0.0, 1.5, 0.0])),
+        Some(ErrorCode::BAD_COLR)
+    );
+    assert_eq!(
+        code(ws.set_transient_display(true, [f32::NAN, 0.0, 0.0])),
+        Some(ErrorCode::BAD_COLR)
+    );
+    assert!(ws.transient_display().show);
+    ws.set_transient_display(false, [0.0, 1.0, 1.0]).unwrap();
+    assert_eq!(
+        ws.transient_display(),
+        TransientDisplay {
+            show: false,
+            colour: [0.0, 1.0, 1.0]
+        }
+    );
+}
