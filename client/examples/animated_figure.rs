@@ -29,8 +29,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context as _};
 use clap::Parser;
 use phigs_client::protocol::{
-    DofKey, FreeKey, ImageFormat, InteriorStyle, KeyframeTrack, NodeKindSpec, Operation, TcbSpec,
-    Transform3,
+    DofKey, FreeKey, ImageFormat, InteriorStyle, KeyframeTrack, NodeKindSpec, TcbSpec, Transform3,
 };
 use phigs_client::{BlockingClient, ClientOptions, ServerAddr};
 
@@ -218,11 +217,6 @@ impl Demo<'_> {
         if !errors.is_empty() {
             bail!("the server refused:\n  {}", errors.join("\n  "));
         }
-        Ok(())
-    }
-
-    fn send(&mut self, op: Operation) -> anyhow::Result<()> {
-        self.phigs.send(op)?;
         Ok(())
     }
 
@@ -454,26 +448,19 @@ impl Demo<'_> {
     }
 
     fn post(&mut self, node: i32, priority: f32) -> anyhow::Result<()> {
-        self.send(Operation::PostNode {
-            workstation: WORKSTATION,
-            node,
-            priority,
-        })
+        Ok(self.phigs.post_node(WORKSTATION, node, priority)?)
     }
 
     fn unpost(&mut self, node: i32) -> anyhow::Result<()> {
-        self.send(Operation::UnpostNode {
-            workstation: WORKSTATION,
-            node,
-        })
+        Ok(self.phigs.unpost_node(WORKSTATION, node)?)
     }
 
     fn keyframes(&mut self, id: i32, track: KeyframeTrack) -> anyhow::Result<()> {
-        self.send(Operation::NodeKeyframesSet { id, track })
+        Ok(self.phigs.node_keyframes_set(id, track)?)
     }
 
     fn seek(&mut self, time: f64) -> anyhow::Result<()> {
-        self.send(Operation::NodeSeek { time })
+        Ok(self.phigs.node_seek(time)?)
     }
 
     /// The chapter's leg: a kick by keyframes, then the heel following a

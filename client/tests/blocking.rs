@@ -1375,3 +1375,96 @@ fn pick_functions_against_the_real_server() {
         other => panic!("sample_pick3 in EVENT mode: {other:?}"),
     }
 }
+
+/// Two blocking clients of one real server, which runs on a runtime of its
+/// own (returned: the server lives as long as it).
+fn two_real_clients() -> (tokio::runtime::Runtime, BlockingClient, BlockingClient) {
+    let server_runtime = tokio::runtime::Runtime::new().unwrap();
+    let streams = {
+        let _inside = server_runtime.enter();
+        let server = phigs_server::Server::start(phigs_server::ServerConfig {
+            backend: phigs_server::render::BackendChoice::Cpu,
+            ..phigs_server::ServerConfig::default()
+        })
+        .unwrap();
+        [server.connect_in_process(), server.connect_in_process()]
+    };
+    let [first, second] = streams.map(|stream| {
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .unwrap();
+        let client = runtime
+            .block_on(Client::over_stream(stream, ClientOptions::default()))
+            .unwrap();
+        BlockingClient::from_async(runtime, client)
+    });
+    (server_runtime, first, second)
+}
+
+#[test]
+fn node_display_and_events_against_the_real_server() {
+    use phigs_client::protocol::NodeKindSpec;
+    let (_server, mut editor, mut watcher) = two_real_clients();
+    watcher.subscribe_node_events(true).unwrap();
+    assert_eq!(watcher.sync().unwrap(), vec![]);
+    let shift = Transform3::translation(1.0, 0.0, 0.0);
+    editor.open_workstation(1, 32, 32).unwrap();
+    editor.open_structure(1).unwrap();
+    editor.close_structure().unwrap();
+    let joint = NodeKindSpec::Joint {
+        translational: false,
+        limits: [-1.0, 1.0],
+    };
+    editor
+        .node_create(2, 0, "hip", joint, Transform3::IDENTITY)
+        .unwrap();
+    let figure = NodeKindSpec::Figure { structure: 1 };
+    editor.node_create(3, 2, "leg", figure, shift).unwrap();
+    editor
+        .node_share(4, 2, "other_leg", 3, Transform3::IDENTITY)
+        .unwrap();
+    editor
+        .node_create(5, 0, "eye", NodeKindSpec::Camera, Transform3::IDENTITY)
+        .unwrap();
+    editor.post_node(1, 2, 0.5).unwrap();
+    assert_eq!(editor.sync().unwrap(), vec![]);
+    assert_eq!(
+        editor.inquire_posted_nodes(1).unwrap(),
+        [PostedNode {
+            node: 2,
+            priority: 0.5
+        }]
+    );
+    // Node 4 shares node 3's structure: both are listed, in creation order.
+    assert_eq!(editor.inquire_node_state(4).unwrap().sharing, [3, 4]);
+    // A FIGURE is not a CAMERA, and view 0 cannot be bound.
+    editor.set_view_camera(1, 1, Some(3)).unwrap();
+    editor.set_view_camera(1, 0, Some(5)).unwrap();
+    let codes: Vec<ErrorCode> = editor
+        .sync()
+        .unwrap()
+        .into_iter()
+        .map(|answer| answer.outcome.unwrap_err().code)
+        .collect();
+    assert_eq!(codes, [ErrorCode::NOT_A_CAMERA, ErrorCode::VIEW_INDX_LT_1]);
+    editor.set_view_camera(1, 1, Some(5)).unwrap();
+    editor.node_set_dof(2, 0.5).unwrap();
+    assert_eq!(editor.sync().unwrap(), vec![]);
+    // The watcher saw one notice per editing batch of the editor: the
+    // nodes it created, then the joint it turned.
+    let by = Some(editor.as_async().welcome().session_id);
+    assert_eq!(watcher.sync().unwrap(), vec![]);
+    assert_eq!(
+        watcher.take_events(),
+        [
+            Event::NodesChanged {
+                by,
+                nodes: vec![2, 3, 4, 5]
+            },
+            Event::NodesChanged { by, nodes: vec![2] },
+        ]
+    );
+    // The editor itself gets none.
+    assert_eq!(editor.take_events(), []);
+}

@@ -88,7 +88,8 @@
 //! the workstation transformation), after lighting and before
 //! highlighting's inversion.
 //!
-//! Recolouring: an item with a [`DrawItem::recolour`] (a FIGURE node's
+//! Recolouring: an item whose surface has a
+//! [`recolour`](crate::traverse::Surface::recolour) (a FIGURE node's
 //! transient state) has every vertex of every triangle it makes in that
 //! colour, whatever lighting, depth cueing, highlighting, vertex, facet,
 //! pattern or cell colours would have made it.
@@ -264,7 +265,7 @@ impl<'a> ItemTessellator<'a> {
         };
         self.out.item(item, world_from_model, &projection);
         self.out.area_shading = None;
-        if let Some([r, g, b]) = item.recolour {
+        if let Some([r, g, b]) = surface.recolour {
             for vertex in &mut self.out.vertices[first_vertex..] {
                 vertex.colour = [r, g, b, 1.0];
             }
@@ -2243,14 +2244,22 @@ mod tests {
             },
             [0.0, 1.0, 0.0],
         );
-        let recoloured: Vec<DrawItem> = [square, cells, marker]
-            .into_iter()
-            .map(|mut item| {
-                item.recolour = Some(ORANGE_F);
-                item
-            })
-            .collect();
-        let frame = scene(recoloured);
+        let list = DrawList {
+            items: vec![square, cells, marker],
+            surfaces: vec![Surface {
+                recolour: Some(ORANGE_F),
+                ..Surface::default()
+            }],
+            ..DrawList::default()
+        };
+        let frame = tessellate(
+            &list,
+            &Viewport {
+                width: 100,
+                height: 100,
+            },
+            [0.0; 3],
+        );
         assert!(!frame.vertices.is_empty());
         assert!(frame
             .vertices

@@ -205,7 +205,6 @@ pub(crate) fn item(primitive: Primitive, rgb: [f32; 3]) -> DrawItem {
         },
         executed_by: DrawItem::POSTED_ROOT,
         surface: 0,
-        recolour: None,
     }
 }
 

@@ -66,7 +66,7 @@
 //! `back_colour=C back_rgb=(R,G,B)`, `lights={I,...}` (the active light sources),
 //! `culling=back_faces|front_faces`, `distinguishing=yes`, `depth_cue=I`.
 //! Last, an item drawn in one colour throughout (a FIGURE node's transient
-//! state) ends its line with ` recolour=(R,G,B)`.
+//! state, [`Surface::recolour`]) ends its line with ` recolour=(R,G,B)`.
 
 use std::fmt::Write as _;
 use std::sync::Arc;
@@ -219,10 +219,6 @@ pub struct DrawItem {
     /// faces, lights, culling, depth cue): an index into
     /// [`DrawList::surfaces`].
     pub surface: u32,
-    /// The colour every vertex of the item is drawn in, whatever its own
-    /// colours, lighting, depth cueing and highlighting would make it (the
-    /// transient state of a FIGURE node); `None` draws its own colours.
-    pub recolour: Option<[f32; 3]>,
 }
 
 /// One step of a pick path.
@@ -652,9 +648,6 @@ impl DrawList {
         if let Some(surface) = self.surfaces.get(item.surface as usize) {
             surface.write_trace(out);
         }
-        if let Some([r, g, b]) = item.recolour {
-            let _ = write!(out, " recolour=({},{},{})", num(r), num(g), num(b));
-        }
     }
 }
 
@@ -741,7 +734,6 @@ mod tests {
             },
             executed_by: 0,
             surface: 0,
-            recolour: None,
         }
     }
 

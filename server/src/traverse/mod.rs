@@ -7,7 +7,7 @@
 //! the world ([`Root`]: a FIGURE node of a posted node branch), whose
 //! composite modelling transforms are then the placement times those the
 //! network sets up as if it were posted, and whose items may be drawn in
-//! one colour throughout ([`DrawItem::recolour`]: a transient state).
+//! one colour throughout ([`Surface::recolour`]: a transient state).
 //! `execute_structure` gives the child a copy of the
 //! state with its global transform set to the parent's composite transform
 //! and its local transform to identity, traverses the child, and goes on
@@ -83,7 +83,7 @@ pub struct Root {
     /// up (identity for a posted structure).
     pub world_from_root: Mat4,
     /// The colour every primitive of the network is drawn in, when set
-    /// (see [`DrawItem::recolour`]).
+    /// (see [`Surface::recolour`]).
     pub recolour: Option<[f32; 3]>,
 }
 
@@ -461,7 +461,8 @@ impl<T: WorkstationTables + ?Sized> Traverser<'_, T> {
             self.list.transforms.push(world_from_model);
         }
         let transform = u32::try_from(self.list.transforms.len() - 1).unwrap_or(u32::MAX);
-        let surface = Surface::bind(&state.surface, |colour| self.colour(colour));
+        let mut surface = Surface::bind(&state.surface, |colour| self.colour(colour));
+        surface.recolour = self.recolour;
         if self.list.surfaces.last() != Some(&surface) {
             self.list.surfaces.push(surface);
         }
@@ -479,7 +480,6 @@ impl<T: WorkstationTables + ?Sized> Traverser<'_, T> {
             element,
             executed_by,
             surface,
-            recolour: self.recolour,
         });
     }
 

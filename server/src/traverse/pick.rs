@@ -210,7 +210,6 @@ mod tests {
             },
             executed_by: DrawItem::POSTED_ROOT,
             surface: 0,
-            recolour: None,
         }
     }
 

@@ -122,6 +122,13 @@ pub struct Surface {
     pub distinguishing: DistinguishingMode,
     /// Depth cue index (the table's entry 0 where it defines no entry).
     pub depth_cue_index: i32,
+    /// The colour every vertex of the item is drawn in, whatever its own
+    /// colours, lighting, depth cueing and highlighting would make it (the
+    /// transient state of a FIGURE node); `None` draws its own colours.
+    /// Not a traversal state list entry: traversal sets it from the root.
+    /// It lives here rather than on [`DrawItem`](super::DrawItem), which
+    /// it would make bigger, since every item of a root shares it.
+    pub recolour: Option<[f32; 3]>,
 }
 
 impl Surface {
@@ -151,6 +158,7 @@ impl Surface {
             culling: state.culling,
             distinguishing: state.distinguishing,
             depth_cue_index: state.depth_cue_index,
+            recolour: None,
         }
     }
 
@@ -191,6 +199,9 @@ impl Surface {
         }
         if self.depth_cue_index != 0 {
             let _ = write!(out, " depth_cue={}", self.depth_cue_index);
+        }
+        if let Some([r, g, b]) = self.recolour {
+            let _ = write!(out, " recolour=({},{},{})", num(r), num(g), num(b));
         }
     }
 }

@@ -1298,7 +1298,7 @@ fn a_draw_item_is_small() {
     // The draw list of a big store is mostly items: their size is most of
     // the traversal's memory traffic. (A fill area's pattern, boxed, took
     // it from 120 to 128 bytes.)
-    assert!(std::mem::size_of::<DrawItem>() <= 128, "{}", std::mem::size_of::<DrawItem>());
+    assert!(std::mem::size_of::<DrawItem>() <= 128);
 }
 
 #[test]
@@ -1471,10 +1471,12 @@ fn a_placed_root_premultiplies_what_its_network_sets_up() {
         (&list.items[3], world_from_root, Some([1.0, 0.5, 0.0])),
     ] {
         assert_eq!(list.world_from_model(item), placement * composite);
-        assert_eq!(item.recolour, recolour);
+        assert_eq!(list.surface(item).recolour, recolour);
     }
     // The line at model (0, 0, 0): world (2, 0, 0), placed (2, 5, 0).
-    let placed_origin = list.world_from_model(&list.items[2]).transform_point3(Vec3::ZERO);
+    let placed_origin = list
+        .world_from_model(&list.items[2])
+        .transform_point3(Vec3::ZERO);
     assert_eq!(placed_origin, Vec3::new(2.0, 5.0, 0.0));
     // The clipping plane x >= 0 in modelling coordinates is x >= 2 in the
     // world, placed or not (the placement moves along y): (1, 0, 0, -2).
@@ -1485,8 +1487,4 @@ fn a_placed_root_premultiplies_what_its_network_sets_up() {
     let lines: Vec<&str> = trace.lines().collect();
     assert!(!lines[0].contains("recolour"));
     assert!(lines[2].ends_with(" recolour=(1.0000,0.5000,0.0000)"));
-}
-#[test]
-fn zz_sizes() {
-    println!("prim {} colour {} names {} clip {} path {}", std::mem::size_of::<Primitive>(), std::mem::size_of::<Colour>(), std::mem::size_of::<NameSet>(), std::mem::size_of::<ClipVolume>(), std::mem::size_of::<PathStep>());
 }
