@@ -304,53 +304,53 @@ mod tests {
             .iter()
             .map(|n| (n.id, n.father, n.name.as_str()))
             .collect();
-        // The server's importer creates a link's child joints last first,
-        // so base's sons come as flange, shoulder.
+        // Brother joints come in document order: base's sons are
+        // shoulder (with its son elbow), then flange.
         assert_eq!(
             rows,
             [
                 (100, 7, "base"),
-                (101, 100, "flange"),
-                (102, 100, "shoulder"),
-                (103, 102, "elbow"),
+                (101, 100, "shoulder"),
+                (102, 101, "elbow"),
+                (103, 100, "flange"),
             ]
         );
         assert_eq!(import.nodes[0].kind, NodeKindSpec::Neutral);
-        assert_eq!(import.nodes[1].kind, NodeKindSpec::Neutral);
         assert_eq!(
-            import.nodes[2].kind,
+            import.nodes[1].kind,
             NodeKindSpec::Joint {
                 translational: false,
                 limits: [-1.0, 1.0]
             }
         );
         assert_eq!(
-            import.nodes[3].kind,
+            import.nodes[2].kind,
             NodeKindSpec::Joint {
                 translational: true,
                 limits: [0.0, 0.5]
             }
         );
+        assert_eq!(import.nodes[3].kind, NodeKindSpec::Neutral);
         assert_eq!(import.nodes[0].initial, Transform3::IDENTITY);
         assert_eq!(
             import.nodes[1].initial,
-            Transform3::translation(0.0, 2.0, 0.0)
-        );
-        assert_eq!(
-            import.nodes[2].initial,
             Transform3::translation(0.0, 0.0, 1.0)
         );
-        assert_eq!(import.links["tool"], 101);
-        assert_eq!(import.links["lower"], 103);
-        assert_eq!(import.joints["elbow"], 103);
-        assert_eq!(import.movable_joints, [102, 103]);
         assert_eq!(
-            import.nodes[3].operation(),
+            import.nodes[3].initial,
+            Transform3::translation(0.0, 2.0, 0.0)
+        );
+        assert_eq!(import.links["tool"], 103);
+        assert_eq!(import.links["lower"], 102);
+        assert_eq!(import.joints["elbow"], 102);
+        assert_eq!(import.movable_joints, [101, 102]);
+        assert_eq!(
+            import.nodes[2].operation(),
             Operation::NodeCreate {
-                id: 103,
-                father: 102,
+                id: 102,
+                father: 101,
                 name: "elbow".into(),
-                kind: import.nodes[3].kind.clone(),
+                kind: import.nodes[2].kind.clone(),
                 initial: Transform3::translation(1.0, 0.0, 0.0),
             }
         );

@@ -379,3 +379,92 @@ impl WorkstationTables for NodeTables<'_> {
         self.ws.depth_cues()
     }
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use glam::{DVec3, Vec3};
+
+    use super::*;
+    use crate::hierarchy::NodeId;
+
+    fn placed(light_index: i32, world_from_node: DMat4) -> PlacedLight {
+        PlacedLight {
+            node: NodeId::WORLD,
+            light_index,
+            world_from_node,
+        }
+    }
+
+    fn near(a: [f32; 3], b: [f32; 3]) -> bool {
+        (Vec3::from(a) - Vec3::from(b)).abs().max_element() < 1e-6
+    }
+
+    #[test]
+    fn light_positions_and_directions_are_read_in_the_light_nodes_frame() {
+        // T(0, 2, 0) Rz(90): points (x, y, z) -> (-y, x + 2, z),
+        // directions (x, y, z) -> (-y, x, z).
+        let world_from_light = (DMat4::from_translation(DVec3::new(0.0, 2.0, 0.0))
+            * DMat4::from_rotation_z(std::f64::consts::FRAC_PI_2))
+        .as_mat4();
+        let spot = LightSource::Spot {
+            colour: [1.0, 0.0, 0.0],
+            position: [1.0, 0.0, 0.0],
+            direction: [1.0, 0.0, 0.0],
+            concentration: 2.0,
+            attenuation: [1.0, 0.0],
+            spread_angle: 0.5,
+        };
+        let LightSource::Spot {
+            position,
+            direction,
+            colour,
+            concentration,
+            ..
+        } = light_in_world(&spot, &world_from_light)
+        else {
+            panic!("a spot light stays a spot light");
+        };
+        // The position (1, 0, 0) turns to (0, 1, 0), then moves to (0, 3, 0);
+        // the direction only turns.
+        assert!(near(position, [0.0, 3.0, 0.0]), "{position:?}");
+        assert!(near(direction, [0.0, 1.0, 0.0]), "{direction:?}");
+        assert_eq!((colour, concentration), ([1.0, 0.0, 0.0], 2.0));
+        let ambient = LightSource::Ambient { colour: [0.5; 3] };
+        assert_eq!(light_in_world(&ambient, &world_from_light), ambient);
+    }
+
+    #[test]
+    fn later_light_nodes_win_and_undefined_entries_are_ignored() {
+        let mut ws = Workstation::offscreen(8, 8);
+        let light = LightSource::Positional {
+            colour: [1.0; 3],
+            position: [0.0, 0.0, 1.0],
+            attenuation: [1.0, 0.0],
+        };
+        ws.lights.set(2, light).unwrap();
+        let up = |z: f64| DMat4::from_translation(DVec3::new(0.0, 0.0, z));
+        let lights = place_lights(
+            &ws,
+            &[placed(2, up(5.0)), placed(2, up(1.0)), placed(3, up(7.0))],
+        );
+        // Entry 1 (predefined ambient) as it is; entry 2 placed by the
+        // last LIGHT node from the stored entry: (0, 0, 1) + (0, 0, 1);
+        // entry 3 undefined, so not made.
+        assert_eq!(lights.len(), 2);
+        assert_eq!(lights[0], (1, crate::workstation::LightTable::PREDEFINED));
+        let (index, LightSource::Positional { position, .. }) = lights[1] else {
+            panic!("entry 2 stays positional");
+        };
+        assert_eq!(index, 2);
+        assert!(near(position, [0.0, 0.0, 2.0]), "{position:?}");
+        // The table itself is unchanged.
+        assert_eq!(ws.lights.get(2), Some(&light));
+    }
+
+    #[test]
+    fn wire_matrices_are_row_by_row() {
+        let m = matrix4(&DMat4::from_translation(DVec3::new(1.0, 2.0, 3.0)));
+        assert_eq!(m, Matrix4::translation(1.0, 2.0, 3.0));
+    }
+}

@@ -433,12 +433,15 @@ fn plan(robot: &Robot) -> Result<Plan, UrdfError> {
     let mut steps = Vec::with_capacity(robot.joints.len());
     let mut pending = vec![root];
     while let Some(link) = pending.pop() {
-        for &joint_index in child_joints[link].iter().rev() {
+        // Brother joints are created in document order; their links are
+        // visited depth first in that order too.
+        for &joint_index in &child_joints[link] {
             let joint = &robot.joints[joint_index];
-            let child = link_index[joint.child.as_str()];
-            reached[child] = true;
-            pending.push(child);
+            reached[link_index[joint.child.as_str()]] = true;
             steps.push(step(joint_index, joint));
+        }
+        for &joint_index in child_joints[link].iter().rev() {
+            pending.push(link_index[robot.joints[joint_index].child.as_str()]);
         }
     }
     let unreached: Vec<String> = (0..robot.links.len())

@@ -390,8 +390,8 @@ fn postings_and_bindings_of_deleted_nodes_are_dropped() {
     ws.post_node(node(1), 0.5);
     ws.post_node(node(2), 0.5);
     ws.post(3, 0.5);
-    ws.bind_view_camera(1, Some(node(4))).unwrap();
-    ws.bind_view_camera(2, Some(node(5))).unwrap();
+    assert_eq!(ws.bind_view_camera(1, Some(node(4))), Ok(()));
+    assert_eq!(ws.bind_view_camera(2, Some(node(5))), Ok(()));
     ws.retain_nodes(|n| n != node(1) && n != node(4));
     assert_eq!(
         ws.posted(),
@@ -416,9 +416,9 @@ fn view_camera_bindings_are_checked() {
         code(ws.bind_view_camera(32, Some(node(1)))),
         Some(ErrorCode::MAX_VIEW)
     );
-    ws.bind_view_camera(31, Some(node(1))).unwrap();
+    assert_eq!(ws.bind_view_camera(31, Some(node(1))), Ok(()));
     assert_eq!(ws.view_camera(31), Some(node(1)));
-    ws.bind_view_camera(31, None).unwrap();
+    assert_eq!(ws.bind_view_camera(31, None), Ok(()));
     assert_eq!(ws.view_camera(31), None);
 }
 
@@ -441,7 +441,7 @@ fn transient_states_show_in_orange_until_set_otherwise() {
         Some(ErrorCode::BAD_COLR)
     );
     assert!(ws.transient_display().show);
-    ws.set_transient_display(false, [0.0, 1.0, 1.0]).unwrap();
+    assert_eq!(ws.set_transient_display(false, [0.0, 1.0, 1.0]), Ok(()));
     assert_eq!(
         ws.transient_display(),
         TransientDisplay {

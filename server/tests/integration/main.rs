@@ -6,6 +6,7 @@ mod bad_input;
 mod end_to_end;
 mod hierarchy_kinematics;
 mod nodes;
+mod nodes_display;
 mod pick;
 mod structure_editing;
 mod structure_inquiry;
