@@ -1,7 +1,7 @@
 //! Data hierarchy benchmarks: the global DIT update (direct and inverse)
 //! of a 7-joint arm after a whole pose, the update of a 1,000,000-node tree
 //! in full and after one DOF at depth 3, the relative transform lookup,
-//! and the memory a node takes.
+//! one keyframe playback frame of the arm, and the memory a node takes.
 //!
 //! `cargo bench -p phigs-server --bench hierarchy` prints criterion's
 //! times, and the bytes per node (counted by an instrumented global
@@ -18,6 +18,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput};
 use glam::{DQuat, DVec3};
+use phigs_server::hierarchy::keyframes::{Animation, Key, Sample, ScalarTrack, Track};
 use phigs_server::hierarchy::{Dit, Hierarchy, JointKind, NodeId, NodeKind};
 use stats_alloc::{Region, StatsAlloc, INSTRUMENTED_SYSTEM};
 
@@ -88,6 +89,19 @@ fn subtree_size(h: &Hierarchy, node: NodeId) -> usize {
     count
 }
 
+/// One Kochanek-Bartels track of 10 keys, a second apart, per joint of
+/// the arm, each within its joint's limits.
+fn arm_animation(joints: &[NodeId]) -> Animation<NodeId> {
+    let mut animation = Animation::new();
+    for (j, &joint) in joints.iter().enumerate() {
+        let keys: Vec<Key<f64>> = (0..10)
+            .map(|k| Key::new(k as f64, 0.8 * ((k + j) as f64 * 0.7).sin()))
+            .collect();
+        animation.add(joint, Track::Scalar(ScalarTrack::new(&keys).unwrap()));
+    }
+    animation
+}
+
 fn main() {
     let mut criterion = Criterion::default().configure_from_args();
 
@@ -114,6 +128,23 @@ fn main() {
     });
     group.bench_function("update_all (8 frames, no DOF set)", |b| {
         b.iter(|| arm.update_all());
+    });
+    let animation = arm_animation(&joints);
+    let mut samples = Vec::with_capacity(joints.len());
+    let mut values = Vec::with_capacity(joints.len());
+    let mut time = 0.0;
+    group.bench_function("playback frame: sample 7 tracks + set_dofs + update", |b| {
+        b.iter(|| {
+            time = (time + 1.0 / 60.0) % 9.0;
+            animation.sample_all_into(black_box(time), &mut samples);
+            values.clear();
+            values.extend(samples.iter().map(|(_, sample)| match sample {
+                Sample::Scalar(q) => *q,
+                Sample::Free(_) => 0.0,
+            }));
+            arm.set_dofs(&joints, &values).unwrap();
+            arm.update();
+        });
     });
     group.finish();
 

@@ -3,8 +3,9 @@
 //! [`Actor::apply`] routes each operation to the part of the actor that
 //! owns it: structures and their elements (`structure_ops.rs`), archive
 //! files (`archive_ops.rs`), workstations (`workstation_ops.rs`), input
-//! (`input_ops.rs`) and the data hierarchy (`node_ops.rs`). Every
-//! function validates all of its arguments before it changes anything.
+//! (`input_ops.rs`), the data hierarchy (`node_ops.rs`) and its display on
+//! workstations (`node_display.rs`). Every function validates all of its
+//! arguments before it changes anything.
 
 use phigs_protocol::{ErrorCode, Operation, PhigsError, Reply, ServerMessage};
 
