@@ -229,6 +229,12 @@ impl ErrorCode {
     pub const NO_JOINTS: Self = Self(9112);
     /// Phigs: the node is not a CAMERA node.
     pub const NOT_A_CAMERA: Self = Self(9113);
+    /// Phigs: the operation was in an atomic batch that another operation
+    /// of failed; nothing of the batch was applied.
+    pub const ROLLED_BACK: Self = Self(9009);
+    /// Phigs: the server keeps no state directory (`--state-dir`), so there
+    /// is nothing to snapshot.
+    pub const NO_STATE_DIR: Self = Self(9010);
 }
 
 impl std::fmt::Display for ErrorCode {

@@ -63,6 +63,14 @@ pub struct Limits {
     pub max_workstation_pixels: u64,
     /// Deepest nesting of `execute_structure` that traversal follows.
     pub max_execute_depth: u32,
+    /// Most nodes in the data hierarchy, WORLD included.
+    pub max_nodes: u32,
+    /// Most bytes of replies and events waiting to be sent to one session:
+    /// past it the server stops reading the session's requests until its
+    /// client catches up, and coalesces its events.
+    pub max_pending_bytes: u64,
+    /// Most sessions open at once.
+    pub max_sessions: u32,
 }
 
 impl Default for Limits {
@@ -75,6 +83,9 @@ impl Default for Limits {
             max_workstations: 64,
             max_workstation_pixels: 4096 * 4096,
             max_execute_depth: 256,
+            max_nodes: 1_000_000,
+            max_pending_bytes: 64 << 20,
+            max_sessions: 256,
         }
     }
 }

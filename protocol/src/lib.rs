@@ -44,7 +44,7 @@ pub use attributes::{
 };
 pub use error::{ErrorCode, PhigsError};
 pub use input::{EchoSwitch, OperatingMode, PickStatus, PickStep};
-pub use message::{Batch, ClientMessage, Event, ServerMessage};
+pub use message::{Batch, ClientMessage, Event, ServerMessage, Topic, WorkstationChange};
 pub use node::{
     CameraLookat, CameraProjection, CameraSpec, DofKey, FreeKey, KeyframeTrack, NodeKindSpec,
     PostedNode, TcbSpec, Transform3, TransientSpec, WORLD_NODE,
@@ -58,7 +58,7 @@ pub use plus::{
     FacetData, FillAreaSetData, LightSource, PolylineShadingMethod, ReflectanceEquation,
     ReflectanceProperties, ShadingMethod, SurfaceApproximation, VertexData,
 };
-pub use reply::{Image, PostedStructure, Reply, StructureStatus};
+pub use reply::{Image, PostedStructure, Reply, SessionInfo, StructureStatus};
 pub use structure::{
     ConflictResolution, EditMode, ElementKind, ElementRef, FilterKind, NameFilter, PathOrder,
     ReferenceFlag, SearchDirection,

@@ -13,6 +13,12 @@ use crate::reply::Reply;
 pub enum ClientMessage {
     /// Operations applied in order.
     Batch(Batch),
+    /// Operations applied in order, all or none: if one is refused, every
+    /// change the batch made is undone, that operation's error is sent and
+    /// every other operation of the batch that expects an answer is
+    /// answered with [`crate::ErrorCode::ROLLED_BACK`]. Other sessions never
+    /// see part of it.
+    AtomicBatch(Batch),
 }
 
 /// Operations sent together in one frame. Operation `i` has the sequence
@@ -106,4 +112,86 @@ pub enum Event {
         /// listed.
         nodes: Vec<i32>,
     },
+    /// Structures were changed by another session (sent to sessions
+    /// subscribed to [`Topic::Structures`] or to [`Topic::Structure`] of
+    /// one of them), at most once per structure per batch.
+    StructuresChanged {
+        /// The session that changed them.
+        by: u64,
+        /// The structures created or edited (elements inserted, replaced
+        /// or deleted, identifiers changed), ascending.
+        changed: Vec<i32>,
+        /// The structures deleted, ascending.
+        deleted: Vec<i32>,
+    },
+    /// A workstation was changed by another session or by its window (sent
+    /// to sessions subscribed to [`Topic::Workstations`]).
+    WorkstationChanged {
+        /// The session that changed it; none for the window's user.
+        by: Option<u64>,
+        /// Workstation identifier.
+        workstation: i32,
+        /// What happened.
+        change: WorkstationChange,
+    },
+    /// A session opened (sent to sessions subscribed to
+    /// [`Topic::Sessions`]).
+    SessionJoined {
+        /// The new session.
+        session: u64,
+        /// The name its client gave in the handshake.
+        client_name: String,
+    },
+    /// A session ended, cleanly or not (sent to sessions subscribed to
+    /// [`Topic::Sessions`]).
+    SessionLeft {
+        /// The session that ended.
+        session: u64,
+    },
+    /// This session's outgoing queue was full: `coalesced` events were
+    /// merged into the latest state of their objects (which follow this
+    /// notice) rather than sent one by one. Replies are never dropped.
+    Lagged {
+        /// Events merged since the last notice.
+        coalesced: u64,
+    },
+}
+
+/// What happened to a workstation, in [`Event::WorkstationChanged`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WorkstationChange {
+    /// Opened.
+    Opened,
+    /// Its picture or tables changed (posting, tables, update, redraw).
+    Updated,
+    /// Its display surface was resized.
+    Resized {
+        /// New width in pixels.
+        width: u32,
+        /// New height in pixels.
+        height: u32,
+    },
+    /// Closed.
+    Closed,
+}
+
+/// What a session can subscribe to with [`crate::Operation::Subscribe`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Topic {
+    /// Every structure: [`Event::StructuresChanged`].
+    Structures,
+    /// One structure: [`Event::StructuresChanged`] when it changes.
+    Structure(i32),
+    /// The data hierarchy: [`Event::NodesChanged`] (the same as
+    /// [`crate::Operation::SubscribeNodeEvents`]).
+    Nodes,
+    /// Workstations: [`Event::WorkstationChanged`].
+    Workstations,
+    /// Pick and input results of every session: [`Event::Pick`].
+    Input,
+    /// Sessions joining and leaving: [`Event::SessionJoined`],
+    /// [`Event::SessionLeft`].
+    Sessions,
 }

@@ -1415,6 +1415,27 @@ pub enum Operation {
         /// The CAMERA node, or none to unbind.
         camera: Option<i32>,
     },
+    /// Start receiving the events of `topics` (see [`crate::Topic`]).
+    /// Events tell what changed and by which session, never this
+    /// session's own changes.
+    Subscribe {
+        /// What to follow.
+        topics: Vec<crate::Topic>,
+    },
+    /// Stop receiving the events of `topics`.
+    Unsubscribe {
+        /// What to stop following.
+        topics: Vec<crate::Topic>,
+    },
+    /// Reply [`crate::Reply::ServerState`]: the whole current state as the
+    /// operations that rebuild it, for a late joiner.
+    InquireServerState,
+    /// Reply [`crate::Reply::Sessions`]: the open sessions.
+    InquireSessions,
+    /// Write a snapshot of the state to the state directory now and start
+    /// a new journal; reply [`crate::Reply::SnapshotWritten`]. Refused with
+    /// [`crate::ErrorCode::NO_STATE_DIR`] when the server keeps no state.
+    AdminSnapshot,
 }
 
 impl Operation {
@@ -1633,6 +1654,11 @@ impl Operation {
             Self::InquirePostedNodes { .. } => "inquire_posted_nodes",
             Self::SetNodeTransientDisplay { .. } => "set_node_transient_display",
             Self::SetViewCamera { .. } => "set_view_camera",
+            Self::Subscribe { .. } => "subscribe",
+            Self::Unsubscribe { .. } => "unsubscribe",
+            Self::InquireServerState => "inquire_server_state",
+            Self::InquireSessions => "inquire_sessions",
+            Self::AdminSnapshot => "admin_snapshot",
         }
     }
 
@@ -1683,6 +1709,9 @@ impl Operation {
                 | Self::InquireNodeDerivatives { .. }
                 | Self::InquireNodeAnimation
                 | Self::InquirePostedNodes { .. }
+                | Self::InquireServerState
+                | Self::InquireSessions
+                | Self::AdminSnapshot
         )
     }
 

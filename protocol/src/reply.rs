@@ -288,6 +288,42 @@ pub enum Reply {
         /// The posted branches.
         nodes: Vec<PostedNode>,
     },
+    /// The whole state of the server as the operations that rebuild it on
+    /// an empty server, in order: workstations and their tables,
+    /// structures and their elements, postings, the data hierarchy.
+    ServerState {
+        /// The operations.
+        operations: Vec<Operation>,
+    },
+    /// The open sessions, by identifier ascending.
+    Sessions {
+        /// One entry per session.
+        sessions: Vec<SessionInfo>,
+    },
+    /// A snapshot was written.
+    SnapshotWritten {
+        /// Operations in the snapshot.
+        operations: u64,
+        /// Its size in bytes.
+        bytes: u64,
+    },
+}
+
+/// One open session, in [`Reply::Sessions`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SessionInfo {
+    /// Its identifier.
+    pub session: u64,
+    /// The name its client gave in the handshake.
+    pub client_name: String,
+    /// The structure it has open.
+    pub open_structure: Option<i32>,
+    /// Operations it has sent that were applied.
+    pub operations_applied: u64,
+    /// Bytes waiting to be sent to it.
+    pub pending_bytes: u64,
+    /// What it follows.
+    pub topics: Vec<crate::Topic>,
 }
 
 /// PHIGS structure status.

@@ -257,6 +257,14 @@ impl Actor {
             | Operation::InquirePostedNodes { .. }
             | Operation::SetNodeTransientDisplay { .. }
             | Operation::SetViewCamera { .. }) => self.apply_node_display(op),
+            op @ (Operation::Subscribe { .. }
+            | Operation::Unsubscribe { .. }
+            | Operation::InquireServerState
+            | Operation::InquireSessions
+            | Operation::AdminSnapshot) => Err(bad_argument(format!(
+                "{} is not implemented yet",
+                op.name()
+            ))),
         }
     }
 

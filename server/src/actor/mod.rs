@@ -57,6 +57,8 @@ pub enum Command {
         session: SessionId,
         /// The operations.
         batch: Batch,
+        /// Whether they apply all or none.
+        atomic: bool,
     },
     /// The session's connection has ended; its open structure is closed.
     Close {
@@ -168,7 +170,7 @@ impl Actor {
                     },
                 );
             }
-            Command::Batch { session, batch } => {
+            Command::Batch { session, batch, .. } => {
                 for (seq, op) in (batch.first_seq..).zip(batch.ops) {
                     self.apply(session, seq, op);
                 }

@@ -158,12 +158,17 @@ async fn read_loop<R: AsyncRead + Unpin>(
             }
         }
         match codec::decode::<ClientMessage>(&body) {
-            Ok(ClientMessage::Batch(batch)) => {
-                if commands
-                    .send(Command::Batch { session, batch })
-                    .await
-                    .is_err()
-                {
+            Ok(message) => {
+                let (batch, atomic) = match message {
+                    ClientMessage::Batch(batch) => (batch, false),
+                    ClientMessage::AtomicBatch(batch) => (batch, true),
+                };
+                let command = Command::Batch {
+                    session,
+                    batch,
+                    atomic,
+                };
+                if commands.send(command).await.is_err() {
                     return;
                 }
             }
