@@ -2,7 +2,8 @@
 //! function, named after it (`set_edit_mode`, `delete_element_range`,
 //! `set_polyline_representation`). The methods of the functions added
 //! with structure editing, archiving, attributes, workstation tables, the
-//! data hierarchy and its display live in the submodules, one per subject.
+//! data hierarchy and its display, and sharing a server with other
+//! sessions live in the submodules, one per subject.
 
 mod archive;
 mod attributes;
@@ -10,6 +11,7 @@ mod input;
 mod node_display;
 mod nodes;
 mod plus;
+mod sessions;
 mod structures;
 mod workstations;
 
@@ -20,6 +22,7 @@ use phigs_protocol::{
 use tokio::runtime::Runtime;
 
 pub use nodes::{IkOutcome, NodeAnimation, NodeDerivatives, NodeInfo, NodeState};
+pub use sessions::SnapshotWritten;
 
 use crate::addr::ServerAddr;
 use crate::client::{Answer, Client, ClientOptions};

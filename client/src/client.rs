@@ -1,13 +1,15 @@
 //! The async client.
 
 use std::collections::BTreeSet;
+use std::ops::Range;
 use std::pin::Pin;
 
 use phigs_protocol::codec::{BatchEncoder, Pushed};
 use phigs_protocol::handshake::{HandshakeReply, Hello, Welcome, MAGIC};
 use phigs_protocol::{
-    codec, frame, io as wire, Event, Image, ImageFormat, Operation, PhigsError, PostedStructure,
-    Reply, ServerMessage, StructureStatus, PROTOCOL_VERSION,
+    codec, frame, io as wire, Batch, ClientMessage, ErrorCode, Event, Image, ImageFormat,
+    Operation, PhigsError, PostedStructure, Reply, ServerMessage, StructureStatus,
+    PROTOCOL_VERSION,
 };
 use tokio::io::{AsyncRead, AsyncWrite, AsyncWriteExt, BufReader, ReadHalf, WriteHalf};
 
@@ -70,6 +72,9 @@ pub struct Client {
     /// Events received and not yet handed out.
     events: Vec<Event>,
     incoming: Vec<u8>,
+    /// The atomic batch being gathered, if one is (see
+    /// [`Client::begin_atomic`]).
+    atomic: Option<Batch>,
 }
 
 impl Client {
@@ -123,6 +128,7 @@ impl Client {
             answers: Vec::new(),
             events: Vec::new(),
             incoming: Vec::new(),
+            atomic: None,
         })
     }
 
@@ -132,8 +138,18 @@ impl Client {
     }
 
     /// Queues `op` and returns its sequence number. The operation is sent
-    /// when the batch is full or at the next flush, sync or inquiry.
+    /// when the batch is full or at the next flush, sync or inquiry; while
+    /// an atomic batch is gathered, when that batch is committed.
     pub async fn send(&mut self, op: Operation) -> Result<u64, ClientError> {
+        if let Some(atomic) = self.atomic.as_mut() {
+            let seq = self.next_seq;
+            self.next_seq += 1;
+            if op.expects_reply() {
+                self.awaiting.insert(seq);
+            }
+            atomic.ops.push(op);
+            return Ok(seq);
+        }
         let max = self.welcome.limits.max_frame_bytes as usize;
         if let Pushed::Full { .. } = self.push(&op, max)? {
             self.flush().await?;
@@ -173,6 +189,135 @@ impl Client {
         self.writer.write_all(&frame).await?;
         self.writer.flush().await?;
         Ok(())
+    }
+
+    /// Starts gathering an atomic batch: the operations sent from now on
+    /// are held, and [`Client::commit_atomic`] sends them in one
+    /// `AtomicBatch` frame, which the server applies all or none.
+    /// Operations queued before are sent first. Nothing can wait for an
+    /// answer while the batch is gathered (its operations have not been
+    /// sent): `sync`, inquiries and another `begin_atomic` give
+    /// [`ClientError::AtomicBatchOpen`].
+    pub async fn begin_atomic(&mut self) -> Result<(), ClientError> {
+        if self.atomic.is_some() {
+            return Err(ClientError::AtomicBatchOpen);
+        }
+        self.flush().await?;
+        self.atomic = Some(Batch {
+            first_seq: self.next_seq,
+            ops: Vec::new(),
+        });
+        Ok(())
+    }
+
+    /// Sends the atomic batch being gathered in one frame and returns the
+    /// sequence numbers of its operations (empty, and nothing sent, when it
+    /// has none or none is gathered). Its answers arrive like any others;
+    /// [`Client::wait_for_atomic`] waits for them.
+    pub async fn commit_atomic(&mut self) -> Result<Range<u64>, ClientError> {
+        let Some(batch) = self.atomic.take() else {
+            return Ok(self.next_seq..self.next_seq);
+        };
+        let seqs = batch.first_seq..self.next_seq;
+        if batch.ops.is_empty() {
+            return Ok(seqs);
+        }
+        let mut out = Vec::new();
+        let max = self.welcome.limits.max_frame_bytes as usize;
+        match frame::encode_frame(&ClientMessage::AtomicBatch(batch), &mut out) {
+            Ok(()) if out.len() - frame::HEADER_LEN <= max => {}
+            Ok(()) => {
+                self.forget(seqs);
+                return Err(ClientError::TooLarge {
+                    operation: "atomic_batch",
+                    bytes: out.len() - frame::HEADER_LEN,
+                    max,
+                });
+            }
+            Err(error) => {
+                self.forget(seqs);
+                return Err(error.into());
+            }
+        }
+        self.writer.write_all(&out).await?;
+        self.writer.flush().await?;
+        Ok(seqs)
+    }
+
+    /// Drops the atomic batch being gathered without sending anything; its
+    /// sequence numbers are given to the next operations.
+    pub fn abandon_atomic(&mut self) {
+        if let Some(batch) = self.atomic.take() {
+            self.forget(batch.first_seq..self.next_seq);
+        }
+    }
+
+    /// Takes back the sequence numbers `seqs`, the last ones handed out,
+    /// of operations that were never sent.
+    fn forget(&mut self, seqs: Range<u64>) {
+        for seq in seqs.clone() {
+            self.awaiting.remove(&seq);
+        }
+        self.next_seq = seqs.start;
+    }
+
+    /// Sends `ops` as one atomic batch, after what is queued, and returns
+    /// their sequence numbers without waiting for anything.
+    pub async fn send_atomic(
+        &mut self,
+        ops: impl IntoIterator<Item = Operation>,
+    ) -> Result<Range<u64>, ClientError> {
+        self.begin_atomic().await?;
+        for op in ops {
+            self.send(op).await?;
+        }
+        self.commit_atomic().await
+    }
+
+    /// Sends `ops` as one atomic batch and waits until the server has
+    /// applied it or rolled it back; see [`Client::wait_for_atomic`].
+    pub async fn atomic(
+        &mut self,
+        ops: impl IntoIterator<Item = Operation>,
+    ) -> Result<Vec<Answer>, ClientError> {
+        let seqs = self.send_atomic(ops).await?;
+        self.wait_for_atomic(seqs).await
+    }
+
+    /// Waits for every answer to the atomic batch whose operations have the
+    /// sequence numbers `seqs` (sent with [`Client::commit_atomic`] or
+    /// [`Client::send_atomic`]). A batch that committed gives its answers
+    /// in order: the replies of its operations that expect one and any
+    /// warnings. A batch that was rolled back gives
+    /// [`ClientError::Phigs`] with the error of the operation that was
+    /// refused (the [`ErrorCode::ROLLED_BACK`] answers of the others are
+    /// taken too). Answers to other requests are kept.
+    pub async fn wait_for_atomic(&mut self, seqs: Range<u64>) -> Result<Vec<Answer>, ClientError> {
+        // The server answers requests in order, so once the sync after the
+        // batch is answered every error of the batch has arrived; replies
+        // rendered off the server's main task may still be on their way.
+        let sync = self.send(Operation::Sync).await?;
+        self.wait_for(sync).await??;
+        while self.awaiting.range(seqs.clone()).next().is_some() {
+            self.receive().await?;
+        }
+        let (mut answers, others) = std::mem::take(&mut self.answers)
+            .into_iter()
+            .partition::<Vec<_>, _>(|answer| seqs.contains(&answer.seq));
+        self.answers = others;
+        answers.sort_by_key(|answer| answer.seq);
+        let errors = || {
+            answers
+                .iter()
+                .filter_map(|answer| answer.outcome.as_ref().err())
+        };
+        let refused = errors()
+            .find(|error| error.code != ErrorCode::ROLLED_BACK && !is_warning(error.code))
+            .or_else(|| errors().find(|error| error.code == ErrorCode::ROLLED_BACK));
+        match refused {
+            Some(error) => Err(ClientError::Phigs(error.clone())),
+            None => Ok(answers),
+        }
     }
 
     /// Sends `op` and waits for its reply.
@@ -273,6 +418,9 @@ impl Client {
 
     /// Flushes, then reads until the answer to `seq` arrives.
     pub async fn wait_for(&mut self, seq: u64) -> Result<Result<Reply, PhigsError>, ClientError> {
+        if self.atomic.is_some() {
+            return Err(ClientError::AtomicBatchOpen);
+        }
         self.flush().await?;
         loop {
             if let Some(at) = self.answers.iter().position(|a| a.seq == seq) {
@@ -313,4 +461,16 @@ impl Client {
         self.answers.push(answer);
         Ok(())
     }
+}
+
+/// Whether `code` is a PHIGS warning: reported, though the function was
+/// applied.
+fn is_warning(code: ErrorCode) -> bool {
+    [
+        ErrorCode::IGNORE_STRUCTS,
+        ErrorCode::AR_FULL,
+        ErrorCode::AR_NO_STRUCT,
+        ErrorCode::AR_NO_STRUCT_EMPTY,
+    ]
+    .contains(&code)
 }

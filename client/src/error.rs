@@ -27,6 +27,10 @@ pub enum ClientError {
     /// The server answered with a reply of the wrong kind.
     #[error("unexpected reply to {0}")]
     UnexpectedReply(&'static str),
+    /// The call would wait for an answer, or start another atomic batch,
+    /// while an atomic batch is being gathered and nothing of it is sent.
+    #[error("an atomic batch is being gathered: nothing can wait for an answer or start another atomic batch until it is committed")]
+    AtomicBatchOpen,
     /// One operation alone is larger than the server's frame limit.
     #[error("{operation} needs a {bytes}-byte frame; the server accepts at most {max}")]
     TooLarge {

@@ -7,6 +7,9 @@
 //! - [`BlockingClient`]: the same with a PHIGS-style blocking API,
 //!   `open_structure(1)`, `polyline3(&points)`, `post_structure(1, 1, 0.5)`.
 //! - [`script`]: running JSON scripts of operations, as `phigs run` does.
+//! - [`bench`]: the load generator of `phigs bench` (many editing,
+//!   fetching and subscribed sessions at once).
+//! - [`inspect`]: what `phigs inspect` shows of a running server.
 //! - [`util`]: the PHIGS utility functions, pure maths: building and
 //!   composing transformation matrices, evaluating view orientation and
 //!   view mapping matrices.
@@ -32,10 +35,12 @@ macro_rules! pick {
 }
 
 mod addr;
+pub mod bench;
 mod blocking;
 mod client;
 mod error;
 mod inquiry;
+pub mod inspect;
 pub mod script;
 #[cfg(feature = "embedded")]
 pub mod urdf_import;
@@ -43,7 +48,7 @@ pub mod util;
 
 pub use addr::ServerAddr;
 pub use blocking::{
-    BlockingClient, IkOutcome, NodeAnimation, NodeDerivatives, NodeInfo, NodeState,
+    BlockingClient, IkOutcome, NodeAnimation, NodeDerivatives, NodeInfo, NodeState, SnapshotWritten,
 };
 pub use client::{Answer, Client, ClientOptions};
 pub use error::ClientError;

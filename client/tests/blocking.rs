@@ -12,7 +12,7 @@ use std::sync::mpsc;
 use phigs_client::protocol::handshake::{HandshakeReply, Hello, Limits, Welcome};
 use phigs_client::protocol::io::{read_message, write_message};
 use phigs_client::protocol::{
-    Aspect, AspectSource, ClientMessage, ClipIndicator, ClipOperator, ConflictResolution,
+    Aspect, AspectSource, Batch, ClientMessage, ClipIndicator, ClipOperator, ConflictResolution,
     DeferralMode, EdgeBundle, EdgeFlag, EditMode, ElementKind, ElementRef, ErrorCode, FilterKind,
     GeneralColour, HalfSpace3, HorizontalAlignment, InteriorBundle, InteriorStyle, Limits3,
     Matrix4, ModificationMode, NameFilter, Operation, PathOrder, Pattern, PhigsError,
@@ -24,21 +24,25 @@ use phigs_client::protocol::{
     CameraLookat, CameraProjection, CameraSpec, DofKey, Event, KeyframeTrack, PostedNode, TcbSpec,
     Transform3, TransientSpec,
 };
+use phigs_client::protocol::{SessionInfo, Topic};
 use phigs_client::util::{
     evaluate_view_mapping_matrix3, evaluate_view_orientation_matrix3, ProjectionType, ViewMapping3,
 };
 use phigs_client::{
-    BlockingClient, Client, ClientError, ClientOptions, DisplayUpdateState, NodeAnimation,
-    NodeDerivatives, NodeState, ViewTableEntry, WorkstationTransformation3,
+    Answer, BlockingClient, Client, ClientError, ClientOptions, DisplayUpdateState, NodeAnimation,
+    NodeDerivatives, NodeState, SnapshotWritten, ViewTableEntry, WorkstationTransformation3,
 };
 use tokio::io::{AsyncReadExt, AsyncWriteExt, BufReader, DuplexStream};
 
-/// What the stand-in server answers to an operation that expects a reply.
-type Answerer = dyn Fn(&Operation) -> Result<Reply, PhigsError> + Send;
+/// What the stand-in server answers to an operation: a reply or an error,
+/// or nothing (an operation applied that expects no reply).
+type Responder = dyn Fn(&Operation) -> Option<Result<Reply, PhigsError>> + Send;
 
-/// The far end of a stand-in connection: the operations it received.
+/// The far end of a stand-in connection: the operations it received, and
+/// the atomic batches among them.
 struct Peer {
     received: mpsc::Receiver<Operation>,
+    atomic: mpsc::Receiver<Batch>,
 }
 
 impl Peer {
@@ -63,8 +67,22 @@ fn connect_with_events(
     events: Vec<Event>,
     answer: impl Fn(&Operation) -> Result<Reply, PhigsError> + Send + 'static,
 ) -> (BlockingClient, Peer) {
+    connect_responding(events, move |op| op.expects_reply().then(|| answer(op)))
+}
+
+/// A blocking client connected to a stand-in server that answers every
+/// operation with `respond`, sending `events` right after the handshake.
+/// The stand-in applies atomic batches as the server does: after the first
+/// refused operation, the others are not applied, and every operation of
+/// the batch that expects a reply, other than the refused one, gets
+/// `ROLLED_BACK`.
+fn connect_responding(
+    events: Vec<Event>,
+    respond: impl Fn(&Operation) -> Option<Result<Reply, PhigsError>> + Send + 'static,
+) -> (BlockingClient, Peer) {
     let (client_end, server_end) = tokio::io::duplex(1 << 20);
     let (record, received) = mpsc::channel();
+    let (record_atomic, atomic) = mpsc::channel();
     std::thread::spawn(move || {
         let runtime = tokio::runtime::Builder::new_current_thread()
             .enable_all()
@@ -73,8 +91,8 @@ fn connect_with_events(
         runtime.block_on(stand_in_server(
             server_end,
             events,
-            record,
-            Box::new(answer),
+            (record, record_atomic),
+            Box::new(respond),
         ));
     });
     let runtime = tokio::runtime::Builder::new_current_thread()
@@ -86,15 +104,15 @@ fn connect_with_events(
         .unwrap();
     (
         BlockingClient::from_async(runtime, client),
-        Peer { received },
+        Peer { received, atomic },
     )
 }
 
 async fn stand_in_server(
     stream: DuplexStream,
     events: Vec<Event>,
-    record: mpsc::Sender<Operation>,
-    answer: Box<Answerer>,
+    (record, record_atomic): (mpsc::Sender<Operation>, mpsc::Sender<Batch>),
+    respond: Box<Responder>,
 ) {
     const MAX: usize = 1 << 20;
     let (reader, mut writer) = tokio::io::split(stream);
@@ -114,21 +132,52 @@ async fn stand_in_server(
             .await
             .unwrap();
     }
-    while let Ok(Some(ClientMessage::Batch(batch))) = read_message(&mut reader, MAX).await {
-        for (seq, op) in (batch.first_seq..).zip(batch.ops) {
-            let outcome = match &op {
+    while let Ok(Some(message)) = read_message(&mut reader, MAX).await {
+        let (batch, atomic) = match message {
+            ClientMessage::Batch(batch) => (batch, false),
+            ClientMessage::AtomicBatch(batch) => {
+                record_atomic.send(batch.clone()).unwrap();
+                (batch, true)
+            }
+        };
+        let ops: Vec<(u64, Operation)> = (batch.first_seq..).zip(batch.ops).collect();
+        let mut answers = Vec::new();
+        let mut refused = None;
+        for (seq, op) in &ops {
+            let outcome = match op {
                 Operation::Sync => Some(Ok(Reply::Synced)),
-                op if op.expects_reply() => Some(answer(op)),
-                _ => None,
+                op => respond(op),
             };
+            if let Some(outcome) = outcome {
+                if atomic && outcome.is_err() {
+                    refused = Some((*seq, outcome));
+                    break;
+                }
+                answers.push((*seq, outcome));
+            }
+        }
+        if let Some((refused_seq, refusal)) = refused {
+            answers = ops
+                .iter()
+                .filter(|(seq, op)| *seq != refused_seq && op.expects_reply())
+                .map(|(seq, op)| {
+                    let error = PhigsError::new(ErrorCode::ROLLED_BACK, op.name(), "not applied");
+                    (*seq, Err(error))
+                })
+                .chain([(refused_seq, refusal)])
+                .collect();
+            answers.sort_by_key(|(seq, _)| *seq);
+        }
+        for (_, op) in ops {
             if op != Operation::Sync {
                 record.send(op).unwrap();
             }
-            let message = match outcome {
-                Some(Ok(reply)) => ServerMessage::Reply { seq, reply },
-                Some(Err(error)) => ServerMessage::Error { seq, error },
-                None => continue,
-            };
+        }
+        let answers = answers.into_iter().map(|(seq, outcome)| match outcome {
+            Ok(reply) => ServerMessage::Reply { seq, reply },
+            Err(error) => ServerMessage::Error { seq, error },
+        });
+        for message in answers {
             write_message(&mut writer, &message).await.unwrap();
         }
         writer.flush().await.unwrap();
@@ -1467,4 +1516,333 @@ fn node_display_and_events_against_the_real_server() {
     );
     // The editor itself gets none.
     assert_eq!(editor.take_events(), []);
+}
+
+#[test]
+fn an_atomic_batch_is_one_frame_and_returns_its_answers() {
+    let (mut phigs, peer) = connect(|op| match op {
+        Operation::InquireOpenStructure => Ok(Reply::OpenStructure { id: Some(1) }),
+        other => panic!("unexpected inquiry {other:?}"),
+    });
+    // Queued before the atomic batch: sent first, in a batch of its own.
+    phigs.label(9).unwrap();
+    let answers = phigs
+        .atomic(|c| {
+            c.open_structure(1)?;
+            c.polyline3(&[[0.0; 3], [1.0, 1.0, 0.0]])?;
+            c.send(Operation::InquireOpenStructure)?;
+            c.close_structure()
+        })
+        .unwrap();
+    // Seq 1 is the label; the batch has seqs 2 to 5, the inquiry 4.
+    assert_eq!(
+        answers,
+        [Answer {
+            seq: 4,
+            outcome: Ok(Reply::OpenStructure { id: Some(1) })
+        }]
+    );
+    let batch_ops = vec![
+        Operation::OpenStructure { id: 1 },
+        Operation::Polyline3 {
+            points: [[0.0; 3], [1.0, 1.0, 0.0]][..].into(),
+        },
+        Operation::InquireOpenStructure,
+        Operation::CloseStructure,
+    ];
+    assert_eq!(
+        peer.atomic.try_iter().collect::<Vec<_>>(),
+        [Batch {
+            first_seq: 2,
+            ops: batch_ops.clone()
+        }]
+    );
+    let mut everything = vec![Operation::Label { label: 9 }];
+    everything.extend(batch_ops);
+    assert_eq!(peer.sent(&mut phigs), everything);
+    // Numbering goes on after the batch and its sync (seq 6).
+    assert_eq!(phigs.send(Operation::Label { label: 1 }).unwrap(), 7);
+}
+
+#[test]
+fn a_refused_atomic_batch_gives_the_refused_operations_error() {
+    let refusal = PhigsError::new(ErrorCode::BAD_ARGUMENT, "label", "thirteen");
+    let refused = refusal.clone();
+    let (mut phigs, peer) = connect_responding(Vec::new(), move |op| match op {
+        Operation::Label { label: 13 } => Some(Err(refused.clone())),
+        Operation::InquireEditMode => Some(Ok(Reply::EditMode {
+            mode: EditMode::Insert,
+        })),
+        Operation::InquireElementPointer => Some(Ok(Reply::ElementPointer { position: 2 })),
+        _ => None,
+    });
+    let outcome = phigs.atomic(|c| {
+        c.send(Operation::InquireEditMode)?;
+        c.label(12)?;
+        c.label(13)?;
+        c.send(Operation::InquireElementPointer)?;
+        Ok(())
+    });
+    match outcome {
+        Err(ClientError::Phigs(error)) => assert_eq!(error, refusal),
+        other => panic!("expected the label's error, got {other:?}"),
+    }
+    assert_eq!(peer.atomic.try_iter().count(), 1);
+    // The ROLLED_BACK answers of the two inquiries were taken with it.
+    assert_eq!(peer.sent(&mut phigs).len(), 4);
+    assert_eq!(phigs.sync().unwrap(), vec![]);
+    // The stand-in answers inquiries again once the batch is over.
+    assert_eq!(phigs.inquire_element_pointer().unwrap(), 2);
+}
+
+#[test]
+fn a_warning_does_not_refuse_an_atomic_batch() {
+    let warning = PhigsError::new(ErrorCode::IGNORE_STRUCTS, "post_structure", "ignored");
+    let given = warning.clone();
+    // The stand-in sees an error and stops, as it would for a refusal; the
+    // client tells the warning apart and reports the batch as committed.
+    let (mut phigs, _peer) = connect_responding(Vec::new(), move |op| match op {
+        Operation::DeleteStructure { id: 4 } => Some(Err(given.clone())),
+        _ => None,
+    });
+    phigs.send(Operation::DeleteStructure { id: 5 }).unwrap();
+    let answers = phigs
+        .atomic(|c| c.send(Operation::DeleteStructure { id: 4 }).map(drop))
+        .unwrap();
+    assert_eq!(
+        answers,
+        [Answer {
+            seq: 2,
+            outcome: Err(warning)
+        }]
+    );
+}
+
+#[test]
+fn nothing_waits_inside_an_atomic_batch_and_an_abandoned_one_sends_nothing() {
+    let (mut phigs, peer) = connect(no_inquiries);
+    for attempt in 0..3 {
+        let outcome = phigs.atomic(|c| {
+            c.open_structure(1)?;
+            match attempt {
+                0 => c.inquire_open_structure().map(drop),
+                1 => c.sync().map(drop),
+                _ => c.atomic(|_| Ok(())).map(drop),
+            }
+        });
+        assert!(
+            matches!(outcome, Err(ClientError::AtomicBatchOpen)),
+            "{attempt}: {outcome:?}"
+        );
+    }
+    // A failure of the closure's own is returned as it is.
+    let outcome = phigs.atomic(|c| {
+        c.label(1)?;
+        Err(ClientError::UnexpectedReply("test"))
+    });
+    assert!(matches!(outcome, Err(ClientError::UnexpectedReply("test"))));
+    // An empty batch sends nothing.
+    assert_eq!(phigs.atomic(|_| Ok(())).unwrap(), vec![]);
+    assert_eq!(peer.sent(&mut phigs), vec![]);
+    assert_eq!(peer.atomic.try_iter().count(), 0);
+    // Nothing was numbered: the abandoned batches gave their numbers back
+    // (seq 1 is the sync of the empty batch, 2 that of `sent`).
+    assert_eq!(phigs.send(Operation::Label { label: 1 }).unwrap(), 3);
+    // send_atomic sends without waiting; sync collects what it caused.
+    assert_eq!(
+        phigs
+            .send_atomic([Operation::Label { label: 2 }, Operation::Label { label: 3 }])
+            .unwrap(),
+        4..6
+    );
+    assert_eq!(
+        peer.sent(&mut phigs),
+        [
+            Operation::Label { label: 1 },
+            Operation::Label { label: 2 },
+            Operation::Label { label: 3 }
+        ]
+    );
+    assert_eq!(
+        peer.atomic.try_iter().collect::<Vec<_>>(),
+        [Batch {
+            first_seq: 4,
+            ops: vec![Operation::Label { label: 2 }, Operation::Label { label: 3 }]
+        }]
+    );
+}
+
+#[test]
+fn session_functions_send_their_operations_and_decode_their_replies() {
+    let sessions = vec![SessionInfo {
+        session: 1,
+        client_name: "phigs-client".to_owned(),
+        open_structure: Some(3),
+        operations_applied: 12,
+        pending_bytes: 0,
+        topics: vec![Topic::Structure(3)],
+    }];
+    let listed = sessions.clone();
+    let (mut phigs, peer) = connect(move |op| match op {
+        Operation::InquireServerState => Ok(Reply::ServerState {
+            operations: vec![
+                Operation::OpenStructure { id: 3 },
+                Operation::CloseStructure,
+            ],
+        }),
+        Operation::InquireSessions => Ok(Reply::Sessions {
+            sessions: listed.clone(),
+        }),
+        Operation::AdminSnapshot => Ok(Reply::SnapshotWritten {
+            operations: 2,
+            bytes: 40,
+        }),
+        other => panic!("unexpected inquiry {other:?}"),
+    });
+    phigs
+        .subscribe(&[Topic::Structures, Topic::Structure(3), Topic::Sessions])
+        .unwrap();
+    phigs.unsubscribe(&[Topic::Structures]).unwrap();
+    assert_eq!(
+        phigs.inquire_server_state().unwrap(),
+        [
+            Operation::OpenStructure { id: 3 },
+            Operation::CloseStructure
+        ]
+    );
+    assert_eq!(phigs.inquire_sessions().unwrap(), sessions);
+    assert_eq!(
+        phigs.admin_snapshot().unwrap(),
+        SnapshotWritten {
+            operations: 2,
+            bytes: 40
+        }
+    );
+    assert_eq!(
+        peer.sent(&mut phigs),
+        [
+            Operation::Subscribe {
+                topics: vec![Topic::Structures, Topic::Structure(3), Topic::Sessions]
+            },
+            Operation::Unsubscribe {
+                topics: vec![Topic::Structures]
+            },
+            Operation::InquireServerState,
+            Operation::InquireSessions,
+            Operation::AdminSnapshot,
+        ]
+    );
+}
+
+#[test]
+fn a_snapshot_without_a_state_directory_is_refused() {
+    let (mut phigs, _peer) = connect(|op| match op {
+        Operation::AdminSnapshot => Err(PhigsError::new(
+            ErrorCode::NO_STATE_DIR,
+            "admin_snapshot",
+            "no --state-dir",
+        )),
+        Operation::InquireSessions => Ok(Reply::Synced),
+        other => panic!("unexpected inquiry {other:?}"),
+    });
+    match phigs.admin_snapshot() {
+        Err(ClientError::Phigs(error)) => assert_eq!(error.code, ErrorCode::NO_STATE_DIR),
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        phigs.inquire_sessions(),
+        Err(ClientError::UnexpectedReply("inquire_sessions"))
+    ));
+}
+
+#[test]
+fn session_events_are_taken_like_any_other() {
+    let joined = Event::SessionJoined {
+        session: 2,
+        client_name: "viewer".to_owned(),
+    };
+    let changed = Event::StructuresChanged {
+        by: 2,
+        changed: vec![1],
+        deleted: vec![],
+    };
+    let lagged = Event::Lagged { coalesced: 3 };
+    let (mut phigs, _peer) = connect_with_events(
+        vec![joined.clone(), lagged.clone(), changed.clone()],
+        no_inquiries,
+    );
+    phigs.subscribe(&[Topic::Sessions]).unwrap();
+    assert_eq!(phigs.next_event().unwrap(), joined);
+    assert_eq!(phigs.sync().unwrap(), vec![]);
+    assert_eq!(phigs.take_events(), [lagged, changed]);
+}
+
+#[test]
+fn atomic_batches_and_subscriptions_against_the_real_server() {
+    let (_server, mut editor, mut watcher) = two_real_clients();
+    watcher
+        .subscribe(&[Topic::Structures, Topic::Sessions])
+        .unwrap();
+    assert_eq!(watcher.sync().unwrap(), vec![]);
+    let editor_id = editor.as_async().welcome().session_id;
+    let watcher_id = watcher.as_async().welcome().session_id;
+    // A structure executing itself makes the network cyclic: the batch is
+    // undone, structure 1 was never created and nothing is open.
+    let outcome = editor.atomic(|c| {
+        c.open_structure(1)?;
+        c.label(5)?;
+        c.execute_structure(1)?;
+        c.send(Operation::InquireOpenStructure).map(drop)
+    });
+    match outcome {
+        Err(ClientError::Phigs(error)) => {
+            assert_eq!(error.code, ErrorCode::CYCLIC_NETWORK, "{error}")
+        }
+        other => panic!("expected CYCLIC_NETWORK, got {other:?}"),
+    }
+    assert_eq!(editor.inquire_open_structure().unwrap(), None);
+    assert_eq!(
+        editor.inquire_structure_identifiers().unwrap(),
+        Vec::<i32>::new()
+    );
+    // The same without the cycle commits; its inquiry sees the batch's
+    // own state.
+    let answers = editor
+        .atomic(|c| {
+            c.open_structure(1)?;
+            c.label(5)?;
+            c.send(Operation::InquireOpenStructure)?;
+            c.close_structure()
+        })
+        .unwrap();
+    assert_eq!(answers.len(), 1);
+    assert_eq!(answers[0].outcome, Ok(Reply::OpenStructure { id: Some(1) }));
+    assert_eq!(
+        editor.inquire_element_content(1, 1).unwrap(),
+        Some(Operation::Label { label: 5 })
+    );
+    // The watcher heard of the committed batch only.
+    assert_eq!(watcher.sync().unwrap(), vec![]);
+    assert_eq!(
+        watcher.take_events(),
+        [Event::StructuresChanged {
+            by: editor_id,
+            changed: vec![1],
+            deleted: vec![],
+        }]
+    );
+    let sessions = watcher.inquire_sessions().unwrap();
+    let ids: Vec<u64> = sessions.iter().map(|s| s.session).collect();
+    let mut expected = vec![editor_id, watcher_id];
+    expected.sort_unstable();
+    assert_eq!(ids, expected);
+    let me = sessions.iter().find(|s| s.session == watcher_id).unwrap();
+    assert_eq!(me.open_structure, None);
+    assert!(me.topics.contains(&Topic::Structures), "{me:?}");
+    assert!(me.topics.contains(&Topic::Sessions), "{me:?}");
+    // Without --state-dir there is nothing to snapshot.
+    match editor.admin_snapshot() {
+        Err(ClientError::Phigs(error)) => assert_eq!(error.code, ErrorCode::NO_STATE_DIR),
+        other => panic!("{other:?}"),
+    }
 }

@@ -7,8 +7,8 @@ use phigs_protocol::frame::{self, FrameError, HEADER_LEN};
 use phigs_protocol::handshake::Hello;
 use phigs_protocol::{Batch, ClientMessage, Operation, Points3, Reply, ServerMessage};
 
-fn batch() -> ClientMessage {
-    ClientMessage::Batch(Batch {
+fn three_operations() -> Batch {
+    Batch {
         first_seq: 1,
         ops: vec![
             Operation::OpenStructure { id: 1 },
@@ -17,7 +17,11 @@ fn batch() -> ClientMessage {
             },
             Operation::CloseStructure,
         ],
-    })
+    }
+}
+
+fn batch() -> ClientMessage {
+    ClientMessage::Batch(three_operations())
 }
 
 /// The start of a batch body: ClientMessage 0, `first_seq`, operation count.
@@ -121,16 +125,18 @@ fn trailing_bytes_are_refused() {
 
 #[test]
 fn every_truncation_is_an_error() {
-    let body = codec::encode(&batch()).unwrap();
-    for n in 0..body.len() {
-        let r = codec::decode::<ClientMessage>(&body[..n]);
-        assert!(
-            r.is_err(),
-            "decoded from the first {n} of {} bytes",
-            body.len()
-        );
+    for message in [batch(), ClientMessage::AtomicBatch(three_operations())] {
+        let body = codec::encode(&message).unwrap();
+        for n in 0..body.len() {
+            let r = codec::decode::<ClientMessage>(&body[..n]);
+            assert!(
+                r.is_err(),
+                "decoded from the first {n} of {} bytes",
+                body.len()
+            );
+        }
+        assert_eq!(codec::decode::<ClientMessage>(&body).unwrap(), message);
     }
-    assert_eq!(codec::decode::<ClientMessage>(&body).unwrap(), batch());
 }
 
 #[test]
@@ -142,10 +148,20 @@ fn unknown_variant_indices_are_refused() {
     assert!(matches!(err, CodecError::Decode(_)), "{err}");
     assert!(err.to_string().contains("9999"), "{err}");
 
-    // The first index past the end, 26.
+    // The first index past the end, 205 ...
     let mut body = batch_head(1, 1);
-    body.extend_from_slice(&26u32.to_le_bytes());
+    body.extend_from_slice(&205u32.to_le_bytes());
     assert!(codec::decode::<ClientMessage>(&body).is_err());
+    // ... while the last, 204 (admin_snapshot, no fields), is fine.
+    let mut body = batch_head(1, 1);
+    body.extend_from_slice(&204u32.to_le_bytes());
+    assert_eq!(
+        codec::decode::<ClientMessage>(&body).unwrap(),
+        ClientMessage::Batch(Batch {
+            first_seq: 1,
+            ops: vec![Operation::AdminSnapshot]
+        })
+    );
     // ... while 25 (fetch_image) with its fields is fine.
     let mut body = batch_head(1, 1);
     for w in [25u32, 1, 0] {
@@ -162,8 +178,17 @@ fn unknown_variant_indices_are_refused() {
         })
     );
 
-    // A ClientMessage variant that does not exist.
+    // ClientMessage 1 is an atomic batch; 2 does not exist.
     let mut body = 1u32.to_le_bytes().to_vec();
+    body.extend_from_slice(&batch_head(1, 0)[4..]);
+    assert_eq!(
+        codec::decode::<ClientMessage>(&body).unwrap(),
+        ClientMessage::AtomicBatch(Batch {
+            first_seq: 1,
+            ops: vec![]
+        })
+    );
+    let mut body = 2u32.to_le_bytes().to_vec();
     body.extend_from_slice(&batch_head(1, 0)[4..]);
     assert!(codec::decode::<ClientMessage>(&body).is_err());
 
@@ -209,12 +234,14 @@ fn point_blob_must_be_whole_points() {
     body.extend_from_slice(&4u32.to_le_bytes());
     body.extend_from_slice(&24u64.to_le_bytes());
     body.resize(body.len() + 24, 0);
-    let ClientMessage::Batch(b) = codec::decode::<ClientMessage>(&body).unwrap();
     assert_eq!(
-        b.ops,
-        [Operation::Polyline3 {
-            points: Points3(vec![[0.0; 3]; 2])
-        }]
+        codec::decode::<ClientMessage>(&body).unwrap(),
+        ClientMessage::Batch(Batch {
+            first_seq: 1,
+            ops: vec![Operation::Polyline3 {
+                points: Points3(vec![[0.0; 3]; 2])
+            }]
+        })
     );
 }
 

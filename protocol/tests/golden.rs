@@ -19,8 +19,8 @@ use phigs_protocol::{
     ModificationMode, NameFilter, Operation, PathOrder, Pattern, PhigsError, Points3,
     PolylineBundle, PolymarkerBundle, PostedStructure, ReferenceFlag, RegenerationFlag,
     RelativePriority, Reply, Representation, ReturnedValues, SearchDirection, ServerMessage,
-    StructureStatus, TableKind, TextBundle, TextPath, TextPrecision, VerticalAlignment,
-    ViewRepresentation, VisualState, WorkstationType,
+    SessionInfo, StructureStatus, TableKind, TextBundle, TextPath, TextPrecision, Topic,
+    VerticalAlignment, ViewRepresentation, VisualState, WorkstationChange, WorkstationType,
 };
 use phigs_protocol::{
     CameraLookat, CameraProjection, CameraSpec, DofKey, FreeKey, KeyframeTrack, NodeKindSpec,
@@ -286,6 +286,11 @@ fn operation_index(op: &Operation) -> u32 {
         Operation::InquirePostedNodes { .. } => 197,
         Operation::SetNodeTransientDisplay { .. } => 198,
         Operation::SetViewCamera { .. } => 199,
+        Operation::Subscribe { .. } => 200,
+        Operation::Unsubscribe { .. } => 201,
+        Operation::InquireServerState => 202,
+        Operation::InquireSessions => 203,
+        Operation::AdminSnapshot => 204,
     }
 }
 
@@ -1760,6 +1765,31 @@ fn every_operation() -> Vec<(Operation, Vec<u8>)> {
             // camera Some (tag 01) 6
             hex("c7000000 01000000 02000000 01 06000000"),
         ),
+        (
+            Operation::Subscribe {
+                topics: vec![Topic::Structure(7), Topic::Nodes, Topic::Sessions],
+            },
+            // index 200 = 0xc8, three topics: Topic 1 (structure) with its
+            // i32, Topic 2 (nodes), Topic 5 (sessions)
+            annotated_hex(
+                "c8000000 subscribe
+                 0300000000000000 three topics
+                 01000000 07000000 structure 7
+                 02000000 nodes
+                 05000000 sessions",
+            ),
+        ),
+        (
+            Operation::Unsubscribe {
+                topics: vec![Topic::Structures, Topic::Workstations, Topic::Input],
+            },
+            // index 201 = 0xc9: Topic 0 (structures), 3 (workstations), 4
+            // (input)
+            hex("c9000000 0300000000000000 00000000 03000000 04000000"),
+        ),
+        (Operation::InquireServerState, hex("ca000000")),
+        (Operation::InquireSessions, hex("cb000000")),
+        (Operation::AdminSnapshot, hex("cc000000")),
     ]
 }
 
@@ -1923,7 +1953,7 @@ fn every_operation_has_its_hand_derived_bytes() {
     indices.sort_unstable();
     assert_eq!(
         indices,
-        (0..200).collect::<Vec<_>>(),
+        (0..205).collect::<Vec<_>>(),
         "one example per variant"
     );
     for (op, expected) in &table {
@@ -2822,6 +2852,93 @@ fn every_reply() -> Vec<(ServerMessage, Vec<u8>)> {
             hex("00000000 2400000000000000 20000000 0200000000000000
                  01000000 0000003f 07000000 0000803f"),
         ),
+        (
+            ServerMessage::Reply {
+                seq: 37,
+                reply: Reply::ServerState {
+                    operations: vec![
+                        Operation::OpenStructure { id: 1 },
+                        Operation::Label { label: 5 },
+                        Operation::CloseStructure,
+                    ],
+                },
+            },
+            // Reply 33, seq 37 = 0x25: three operations, each its index
+            // then its fields as in a batch (open_structure 2, label 30 =
+            // 0x1e, close_structure 3)
+            annotated_hex(
+                "00000000 2500000000000000 21000000 server_state
+                 0300000000000000 three operations
+                 02000000 01000000 open_structure 1
+                 1e000000 05000000 label 5
+                 03000000 close_structure",
+            ),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 38,
+                reply: Reply::ServerState { operations: vec![] },
+            },
+            // Reply 33 of an empty server: no operations
+            hex("00000000 2600000000000000 21000000 0000000000000000"),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 39,
+                reply: Reply::Sessions {
+                    sessions: vec![
+                        SessionInfo {
+                            session: 2,
+                            client_name: "ed".to_owned(),
+                            open_structure: Some(4),
+                            operations_applied: 300,
+                            pending_bytes: 65536,
+                            topics: vec![Topic::Structure(4), Topic::Sessions],
+                        },
+                        SessionInfo {
+                            session: 5,
+                            client_name: String::new(),
+                            open_structure: None,
+                            operations_applied: 0,
+                            pending_bytes: 0,
+                            topics: vec![],
+                        },
+                    ],
+                },
+            },
+            // Reply 34, seq 39 = 0x27, two SessionInfos: session u64,
+            // client_name ("ed" = 65 64), open_structure Some 4,
+            // operations_applied 300 = 0x12c, pending_bytes 65536 =
+            // 0x10000, topics [structure 4, sessions]; then session 5 with
+            // an empty name, no open structure, zero counts, no topics
+            annotated_hex(
+                "00000000 2700000000000000 22000000 sessions
+                 0200000000000000 two sessions
+                 0200000000000000 session 2
+                 0200000000000000 6564 name
+                 01 04000000 open_structure
+                 2c01000000000000 operations_applied
+                 0000010000000000 pending_bytes
+                 0200000000000000 01000000 04000000 05000000 topics
+                 0500000000000000 session 5
+                 0000000000000000 name
+                 00 no open structure
+                 0000000000000000 0000000000000000 no operations, nothing pending
+                 0000000000000000 no topics",
+            ),
+        ),
+        (
+            ServerMessage::Reply {
+                seq: 40,
+                reply: Reply::SnapshotWritten {
+                    operations: 1000,
+                    bytes: 1 << 20,
+                },
+            },
+            // Reply 35, seq 40 = 0x28: operations 1000 = 0x3e8, bytes
+            // 2^20 = 0x100000
+            hex("00000000 2800000000000000 23000000 e803000000000000 0000100000000000"),
+        ),
     ]
 }
 
@@ -2836,7 +2953,7 @@ fn every_reply_variant() {
         })
         .collect();
     indices.dedup();
-    assert_eq!(indices, (0..33).collect::<Vec<_>>(), "every reply variant");
+    assert_eq!(indices, (0..36).collect::<Vec<_>>(), "every reply variant");
     for (message, expected) in &cases {
         // ServerMessage 0 (reply), the u64 seq, then the Reply index.
         if let ServerMessage::Reply { reply, .. } = message {
@@ -2884,6 +3001,9 @@ fn reply_index(reply: &Reply) -> u32 {
         Reply::NodeDerivatives { .. } => 30,
         Reply::NodeAnimation { .. } => 31,
         Reply::PostedNodes { .. } => 32,
+        Reply::ServerState { .. } => 33,
+        Reply::Sessions { .. } => 34,
+        Reply::SnapshotWritten { .. } => 35,
     }
 }
 
@@ -3106,6 +3226,8 @@ fn error_codes_are_the_documented_numbers() {
         DOCK_CONFLICT = 9111,
         NO_JOINTS = 9112,
         NOT_A_CAMERA = 9113,
+        ROLLED_BACK = 9009,
+        NO_STATE_DIR = 9010,
     ];
     // Every constant of error.rs is in the list above.
     let source = include_str!("../src/error.rs");
@@ -3162,11 +3284,29 @@ fn handshake_reply_welcome_with_default_limits() {
         hex("01000000 2a00000000000000"),
         // Limits: 16 MiB, 1e6, 1e7, 1e6, 64, 4096*4096 (u64), 256
         hex("00000001 40420f00 80969800 40420f00 40000000 0000000100000000 00010000"),
+        // max_nodes 1e6, max_pending_bytes 64 MiB = 0x4000000 (u64),
+        // max_sessions 256
+        hex("40420f00 0000000400000000 00010000"),
     ]
     .concat();
     assert_bytes(&welcome, &expected);
     assert_eq!(codec::decode::<HandshakeReply>(&expected).unwrap(), welcome);
-    assert_eq!(codec::encode(&Limits::default()).unwrap().len(), 32);
+    assert_eq!(codec::encode(&Limits::default()).unwrap().len(), 48);
+    assert_eq!(
+        Limits::default(),
+        Limits {
+            max_frame_bytes: 16 * 1024 * 1024,
+            max_structures: 1_000_000,
+            max_elements_per_structure: 10_000_000,
+            max_points_per_primitive: 1_000_000,
+            max_workstations: 64,
+            max_workstation_pixels: 4096 * 4096,
+            max_execute_depth: 256,
+            max_nodes: 1_000_000,
+            max_pending_bytes: 64 * 1024 * 1024,
+            max_sessions: 256,
+        }
+    );
 }
 
 #[test]
@@ -3265,6 +3405,17 @@ fn protocol_md_examples_match_the_encoder() {
                 seq: 7,
                 reply: Reply::OpenStructure { id: Some(1) },
             }),
+        ),
+        (
+            "atomic batch",
+            frame_bytes(&ClientMessage::AtomicBatch(Batch {
+                first_seq: 8,
+                ops: vec![
+                    Operation::OpenStructure { id: 2 },
+                    Operation::ExecuteStructure { id: 2 },
+                    Operation::InquireOpenStructure,
+                ],
+            })),
         ),
         (
             "error",
@@ -3388,4 +3539,133 @@ fn nodes_changed_events() {
     let expected = hex("03000000 04000000 00 0100000000000000 02000000");
     assert_bytes(&played, &expected);
     assert_eq!(codec::decode::<ServerMessage>(&expected).unwrap(), played);
+}
+
+#[test]
+fn an_atomic_batch_is_client_message_1() {
+    let message = ClientMessage::AtomicBatch(Batch {
+        first_seq: 8,
+        ops: vec![
+            Operation::OpenStructure { id: 2 },
+            Operation::InquireOpenStructure,
+            Operation::CloseStructure,
+        ],
+    });
+    // ClientMessage 1, then a Batch exactly as in ClientMessage 0
+    let expected = annotated_hex(
+        "01000000 atomic_batch
+         0800000000000000 first_seq 8
+         0300000000000000 three operations
+         02000000 02000000 open_structure 2
+         2c000000 inquire_open_structure
+         03000000 close_structure",
+    );
+    assert_bytes(&message, &expected);
+    assert_eq!(codec::decode::<ClientMessage>(&expected).unwrap(), message);
+}
+
+#[test]
+fn topics_and_workstation_changes_encode_as_index_then_fields() {
+    for (topic, expected) in [
+        (Topic::Structures, hex("00000000")),
+        // Topic 1 with the structure identifier -2 = 0xfffffffe
+        (Topic::Structure(-2), hex("01000000 feffffff")),
+        (Topic::Nodes, hex("02000000")),
+        (Topic::Workstations, hex("03000000")),
+        (Topic::Input, hex("04000000")),
+        (Topic::Sessions, hex("05000000")),
+    ] {
+        assert_bytes(&topic, &expected);
+        assert_eq!(codec::decode::<Topic>(&expected).unwrap(), topic);
+    }
+    for (change, expected) in [
+        (WorkstationChange::Opened, hex("00000000")),
+        (WorkstationChange::Updated, hex("01000000")),
+        // 1024 = 0x400, 768 = 0x300
+        (
+            WorkstationChange::Resized {
+                width: 1024,
+                height: 768,
+            },
+            hex("02000000 00040000 00030000"),
+        ),
+        (WorkstationChange::Closed, hex("03000000")),
+    ] {
+        assert_bytes(&change, &expected);
+        assert_eq!(
+            codec::decode::<WorkstationChange>(&expected).unwrap(),
+            change
+        );
+    }
+    assert!(codec::decode::<Topic>(&hex("06000000")).is_err());
+    assert!(codec::decode::<WorkstationChange>(&hex("04000000")).is_err());
+}
+
+#[test]
+fn session_structure_workstation_and_lag_events() {
+    let events = [
+        (
+            Event::StructuresChanged {
+                by: 3,
+                changed: vec![1, 2],
+                deleted: vec![9],
+            },
+            // Event 5: by u64 (no option: another session always caused
+            // it), changed [1, 2], deleted [9]
+            annotated_hex(
+                "03000000 event
+                 05000000 structures_changed
+                 0300000000000000 by
+                 0200000000000000 01000000 02000000 changed
+                 0100000000000000 09000000 deleted",
+            ),
+        ),
+        (
+            Event::WorkstationChanged {
+                by: Some(3),
+                workstation: 1,
+                change: WorkstationChange::Resized {
+                    width: 800,
+                    height: 600,
+                },
+            },
+            // Event 6: by Some (tag 01) 3, workstation 1, WorkstationChange
+            // 2 (resized) 800 = 0x320, 600 = 0x258
+            hex("03000000 06000000 01 0300000000000000 01000000 02000000 20030000 58020000"),
+        ),
+        (
+            Event::WorkstationChanged {
+                by: None,
+                workstation: 2,
+                change: WorkstationChange::Closed,
+            },
+            // by None (the window's user): the tag 00 alone; change 3
+            hex("03000000 06000000 00 02000000 03000000"),
+        ),
+        (
+            Event::SessionJoined {
+                session: 4,
+                client_name: "viewer".to_owned(),
+            },
+            // Event 7: session 4, "viewer" = 76 69 65 77 65 72
+            hex("03000000 07000000 0400000000000000 0600000000000000 766965776572"),
+        ),
+        (
+            Event::SessionLeft { session: 4 },
+            // Event 8
+            hex("03000000 08000000 0400000000000000"),
+        ),
+        (
+            Event::Lagged { coalesced: 513 },
+            // Event 9: coalesced 513 = 0x201
+            hex("03000000 09000000 0102000000000000"),
+        ),
+    ];
+    for (event, expected) in events {
+        let message = ServerMessage::Event(event);
+        assert_bytes(&message, &expected);
+        assert_eq!(codec::decode::<ServerMessage>(&expected).unwrap(), message);
+    }
+    // Event 10 does not exist.
+    assert!(codec::decode::<ServerMessage>(&hex("03000000 0a000000")).is_err());
 }

@@ -924,3 +924,141 @@ fn node_replies_and_events_have_json_forms() {
         r#"{"nodes_changed":{"by":null,"nodes":[1,2]}}"#
     );
 }
+
+#[test]
+fn session_operations_in_scripts() {
+    use phigs_protocol::Topic;
+    // A topic without data is its name; one structure is a one-key object.
+    assert_eq!(
+        parse(
+            r#"{"subscribe": {"topics": ["structures", {"structure": 4}, "nodes", "sessions"]}}"#
+        ),
+        Operation::Subscribe {
+            topics: vec![
+                Topic::Structures,
+                Topic::Structure(4),
+                Topic::Nodes,
+                Topic::Sessions
+            ]
+        }
+    );
+    assert_eq!(
+        parse(r#"{"unsubscribe": {"topics": ["workstations", "input"]}}"#),
+        Operation::Unsubscribe {
+            topics: vec![Topic::Workstations, Topic::Input]
+        }
+    );
+    assert_eq!(
+        serde_json::to_string(&Operation::Subscribe {
+            topics: vec![Topic::Structure(-1)]
+        })
+        .unwrap(),
+        r#"{"subscribe":{"topics":[{"structure":-1}]}}"#
+    );
+    for (text, op) in [
+        (r#""inquire_server_state""#, Operation::InquireServerState),
+        (r#""inquire_sessions""#, Operation::InquireSessions),
+        (r#""admin_snapshot""#, Operation::AdminSnapshot),
+    ] {
+        assert_eq!(parse(text), op);
+        assert_eq!(serde_json::to_string(&op).unwrap(), text);
+    }
+    assert!(parse_err(r#"{"subscribe": {"topics": ["everything"]}}"#).contains("everything"));
+    assert!(parse_err(r#"{"subscribe": {}}"#).contains("topics"));
+}
+
+#[test]
+fn session_replies_and_events_have_json_forms() {
+    use phigs_protocol::{ClientMessage, Event, SessionInfo, Topic, WorkstationChange};
+    assert_eq!(
+        serde_json::to_string(&ClientMessage::AtomicBatch(Batch {
+            first_seq: 3,
+            ops: vec![Operation::CloseStructure]
+        }))
+        .unwrap(),
+        r#"{"atomic_batch":{"first_seq":3,"ops":["close_structure"]}}"#
+    );
+    assert_eq!(
+        serde_json::to_string(&Reply::ServerState {
+            operations: vec![
+                Operation::OpenStructure { id: 1 },
+                Operation::CloseStructure
+            ]
+        })
+        .unwrap(),
+        r#"{"server_state":{"operations":[{"open_structure":{"id":1}},"close_structure"]}}"#
+    );
+    assert_eq!(
+        serde_json::to_string(&Reply::Sessions {
+            sessions: vec![SessionInfo {
+                session: 2,
+                client_name: "viewer".to_owned(),
+                open_structure: None,
+                operations_applied: 7,
+                pending_bytes: 0,
+                topics: vec![Topic::Structure(3)],
+            }]
+        })
+        .unwrap(),
+        concat!(
+            r#"{"sessions":{"sessions":[{"session":2,"client_name":"viewer","#,
+            r#""open_structure":null,"operations_applied":7,"pending_bytes":0,"#,
+            r#""topics":[{"structure":3}]}]}}"#
+        )
+    );
+    assert_eq!(
+        serde_json::to_string(&Reply::SnapshotWritten {
+            operations: 12,
+            bytes: 345
+        })
+        .unwrap(),
+        r#"{"snapshot_written":{"operations":12,"bytes":345}}"#
+    );
+    for (event, text) in [
+        (
+            Event::StructuresChanged {
+                by: 2,
+                changed: vec![1],
+                deleted: vec![],
+            },
+            r#"{"structures_changed":{"by":2,"changed":[1],"deleted":[]}}"#,
+        ),
+        (
+            Event::WorkstationChanged {
+                by: Some(2),
+                workstation: 1,
+                change: WorkstationChange::Updated,
+            },
+            r#"{"workstation_changed":{"by":2,"workstation":1,"change":"updated"}}"#,
+        ),
+        (
+            Event::WorkstationChanged {
+                by: None,
+                workstation: 1,
+                change: WorkstationChange::Resized {
+                    width: 8,
+                    height: 6,
+                },
+            },
+            r#"{"workstation_changed":{"by":null,"workstation":1,"change":{"resized":{"width":8,"height":6}}}}"#,
+        ),
+        (
+            Event::SessionJoined {
+                session: 3,
+                client_name: "ed".to_owned(),
+            },
+            r#"{"session_joined":{"session":3,"client_name":"ed"}}"#,
+        ),
+        (
+            Event::SessionLeft { session: 3 },
+            r#"{"session_left":{"session":3}}"#,
+        ),
+        (
+            Event::Lagged { coalesced: 40 },
+            r#"{"lagged":{"coalesced":40}}"#,
+        ),
+    ] {
+        assert_eq!(serde_json::to_string(&event).unwrap(), text);
+        assert_eq!(serde_json::from_str::<Event>(text).unwrap(), event);
+    }
+}

@@ -10,7 +10,8 @@ use phigs_protocol::{
     ErrorCode, Event, GeneralColour, HalfSpace3, Image, ImageFormat, InteriorBundle, InteriorStyle,
     Limits3, Matrix4, NameFilter, Operation, Pattern, PhigsError, Points3, PolylineBundle,
     PolymarkerBundle, PostedStructure, RegenerationFlag, Reply, Representation, ServerMessage,
-    StructureStatus, TextBundle, ViewRepresentation, WorkstationType,
+    SessionInfo, StructureStatus, TextBundle, Topic, ViewRepresentation, WorkstationChange,
+    WorkstationType,
 };
 use phigs_protocol::{
     CameraLookat, CameraProjection, CameraSpec, DofKey, FreeKey, KeyframeTrack, NodeKindSpec,
@@ -82,6 +83,113 @@ fn operation(f: impl Strategy<Value = f32> + Clone + 'static) -> BoxedStrategy<O
         node_operation(),
         node_control_operation(),
         node_display_operation(f),
+        session_operation(),
+    ]
+    .boxed()
+}
+
+/// Any subscription topic.
+fn topic() -> impl Strategy<Value = Topic> {
+    prop_oneof![
+        Just(Topic::Structures),
+        any::<i32>().prop_map(Topic::Structure),
+        Just(Topic::Nodes),
+        Just(Topic::Workstations),
+        Just(Topic::Input),
+        Just(Topic::Sessions),
+    ]
+}
+
+/// The operations of sessions and durability (200 to 204).
+fn session_operation() -> BoxedStrategy<Operation> {
+    prop_oneof![
+        vec(topic(), 0..6).prop_map(|topics| Operation::Subscribe { topics }),
+        vec(topic(), 0..6).prop_map(|topics| Operation::Unsubscribe { topics }),
+        Just(Operation::InquireServerState),
+        Just(Operation::InquireSessions),
+        Just(Operation::AdminSnapshot),
+    ]
+    .boxed()
+}
+
+/// Replies to the session and durability operations; the server state
+/// holds operations with floats from `f`.
+fn session_reply(f: impl Strategy<Value = f32> + Clone + 'static) -> BoxedStrategy<Reply> {
+    let session = (
+        any::<u64>(),
+        ".{0,12}",
+        proptest::option::of(any::<i32>()),
+        any::<(u64, u64)>(),
+        vec(topic(), 0..4),
+    )
+        .prop_map(
+            |(
+                session,
+                client_name,
+                open_structure,
+                (operations_applied, pending_bytes),
+                topics,
+            )| {
+                SessionInfo {
+                    session,
+                    client_name,
+                    open_structure,
+                    operations_applied,
+                    pending_bytes,
+                    topics,
+                }
+            },
+        );
+    prop_oneof![
+        vec(output_and_control_operation(f), 0..6)
+            .prop_map(|operations| Reply::ServerState { operations }),
+        vec(session, 0..4).prop_map(|sessions| Reply::Sessions { sessions }),
+        any::<(u64, u64)>()
+            .prop_map(|(operations, bytes)| Reply::SnapshotWritten { operations, bytes }),
+    ]
+    .boxed()
+}
+
+/// Any workstation change.
+fn workstation_change() -> impl Strategy<Value = WorkstationChange> {
+    prop_oneof![
+        Just(WorkstationChange::Opened),
+        Just(WorkstationChange::Updated),
+        any::<(u32, u32)>()
+            .prop_map(|(width, height)| WorkstationChange::Resized { width, height }),
+        Just(WorkstationChange::Closed),
+    ]
+}
+
+/// The events of sessions, structures and workstations, and the lag notice.
+fn session_event() -> BoxedStrategy<Event> {
+    prop_oneof![
+        (
+            any::<u64>(),
+            vec(any::<i32>(), 0..8),
+            vec(any::<i32>(), 0..8)
+        )
+            .prop_map(|(by, changed, deleted)| Event::StructuresChanged {
+                by,
+                changed,
+                deleted
+            }),
+        (
+            proptest::option::of(any::<u64>()),
+            any::<i32>(),
+            workstation_change()
+        )
+            .prop_map(|(by, workstation, change)| Event::WorkstationChanged {
+                by,
+                workstation,
+                change
+            }),
+        (any::<u64>(), ".{0,12}").prop_map(|(session, client_name)| Event::SessionJoined {
+            session,
+            client_name
+        }),
+        any::<u64>().prop_map(|session| Event::SessionLeft { session }),
+        any::<u64>().prop_map(|coalesced| Event::Lagged { coalesced }),
     ]
     .boxed()
 }
@@ -1483,7 +1591,8 @@ fn reply(f: impl Strategy<Value = f32> + Clone + 'static) -> impl Strategy<Value
         pick_reply(f.clone()),
         plus_reply(f.clone()),
         node_reply(),
-        node_state_reply(f),
+        node_state_reply(f.clone()),
+        session_reply(f),
     ]
 }
 
@@ -1687,6 +1796,7 @@ fn server_message(
             .prop_map(|workstation| ServerMessage::Event(Event::WorkstationClosed { workstation })),
         (proptest::option::of(any::<u64>()), vec(any::<i32>(), 0..8))
             .prop_map(|(by, nodes)| ServerMessage::Event(Event::NodesChanged { by, nodes })),
+        session_event().prop_map(ServerMessage::Event),
     ]
 }
 
@@ -1699,8 +1809,11 @@ fn limits() -> impl Strategy<Value = Limits> {
         any::<u32>(),
         any::<u64>(),
         any::<u32>(),
+        any::<u32>(),
+        any::<u64>(),
+        any::<u32>(),
     )
-        .prop_map(|(a, b, c, d, e, f, g)| Limits {
+        .prop_map(|(a, b, c, d, e, f, g, h, i, j)| Limits {
             max_frame_bytes: a,
             max_structures: b,
             max_elements_per_structure: c,
@@ -1708,6 +1821,9 @@ fn limits() -> impl Strategy<Value = Limits> {
             max_workstations: e,
             max_workstation_pixels: f,
             max_execute_depth: g,
+            max_nodes: h,
+            max_pending_bytes: i,
+            max_sessions: j,
         })
 }
 
@@ -1732,11 +1848,26 @@ proptest! {
     }
 
     #[test]
-    fn client_message_round_trips(batch in batch(finite())) {
-        let message = ClientMessage::Batch(batch);
+    fn client_message_round_trips(batch in batch(finite()), atomic in any::<bool>()) {
+        let message = if atomic {
+            ClientMessage::AtomicBatch(batch)
+        } else {
+            ClientMessage::Batch(batch)
+        };
         let bytes = codec::encode(&message).unwrap();
         let back: ClientMessage = codec::decode(&bytes).unwrap();
         prop_assert_eq!(back, message);
+    }
+
+    /// An atomic batch is the plain batch's bytes with variant index 1 in
+    /// place of 0.
+    #[test]
+    fn an_atomic_batch_differs_from_a_batch_only_in_its_index(batch in batch(finite())) {
+        let plain = codec::encode(&ClientMessage::Batch(batch.clone())).unwrap();
+        let atomic = codec::encode(&ClientMessage::AtomicBatch(batch)).unwrap();
+        prop_assert_eq!(&plain[..4], &0u32.to_le_bytes()[..]);
+        prop_assert_eq!(&atomic[..4], &1u32.to_le_bytes()[..]);
+        prop_assert_eq!(&plain[4..], &atomic[4..]);
     }
 
     #[test]
@@ -1800,6 +1931,19 @@ proptest! {
         let text = serde_json::to_string(&batch).unwrap();
         let back: Batch = serde_json::from_str(&text).unwrap();
         prop_assert_eq!(back, batch);
+    }
+
+    #[test]
+    fn session_replies_and_events_round_trip_through_json(
+        reply in session_reply(finite()),
+        event in session_event(),
+    ) {
+        let text = serde_json::to_string(&reply).unwrap();
+        let back: Reply = serde_json::from_str(&text).unwrap();
+        prop_assert_eq!(back, reply);
+        let text = serde_json::to_string(&event).unwrap();
+        let back: Event = serde_json::from_str(&text).unwrap();
+        prop_assert_eq!(back, event);
     }
 
     /// Decoding never panics, whatever the bytes.

@@ -15,6 +15,7 @@
 pub mod actor;
 mod checks;
 pub mod css;
+pub mod durability;
 pub mod hierarchy;
 pub mod net;
 pub mod render;

@@ -2,15 +2,17 @@
 //! together.
 
 use std::io;
-use std::sync::atomic::AtomicU64;
+use std::sync::atomic::{AtomicU64, AtomicUsize};
 use std::sync::Arc;
 
 use phigs_protocol::handshake::Limits;
 use tokio::io::{AsyncRead, AsyncWrite, DuplexStream};
 use tokio::net::{TcpListener, UnixListener};
 use tokio::sync::mpsc;
+use tracing::Instrument as _;
 
 use crate::actor::{Actor, Command, RenderThread, RenderThreadError};
+use crate::durability::StateConfig;
 use crate::net::{serve_connection, SessionConfig};
 use crate::render::{BackendChoice, Multisample};
 
@@ -32,6 +34,9 @@ pub struct ServerConfig {
     pub multisample: Multisample,
     /// The token clients must present in their hello, if any.
     pub token: Option<String>,
+    /// Where and how the server keeps its state across restarts
+    /// (`--state-dir`); none keeps nothing.
+    pub state: Option<StateConfig>,
 }
 
 impl Default for ServerConfig {
@@ -41,6 +46,7 @@ impl Default for ServerConfig {
             backend: BackendChoice::Auto,
             multisample: Multisample::Off,
             token: None,
+            state: None,
         }
     }
 }
@@ -51,6 +57,9 @@ pub enum StartError {
     /// The render thread or its renderer could not start.
     #[error(transparent)]
     Render(#[from] RenderThreadError),
+    /// The state directory could not be read or written.
+    #[error("state directory: {0}")]
+    State(#[source] io::Error),
     /// There was no tokio runtime to run the actor on.
     #[error("a server must be started from within a tokio runtime")]
     NoRuntime,
@@ -75,7 +84,17 @@ impl Server {
         let renderer: Arc<str> = render.name().into();
         tracing::info!(renderer = %renderer, "renderer ready");
         let (commands, receiver) = mpsc::channel(COMMAND_QUEUE);
-        let actor = Actor::new(config.limits, render, (config.backend, config.multisample));
+        let mut actor = Actor::new(config.limits, render, (config.backend, config.multisample));
+        if let Some(state) = config.state {
+            let dir = state.dir.display().to_string();
+            let recovery = actor.recover(state).map_err(StartError::State)?;
+            tracing::info!(
+                %dir,
+                snapshot_records = recovery.snapshot_records,
+                journal_records = recovery.journal_records,
+                "state recovered"
+            );
+        }
         runtime.spawn(actor.run(receiver));
         Ok(Self {
             commands,
@@ -83,6 +102,7 @@ impl Server {
                 limits: config.limits,
                 token: config.token,
                 next_session: AtomicU64::new(1),
+                live_sessions: AtomicUsize::new(0),
             }),
             renderer,
         })
@@ -103,11 +123,13 @@ impl Server {
     where
         S: AsyncRead + AsyncWrite + Send + 'static,
     {
-        tokio::spawn(serve_connection(
-            stream,
-            Arc::clone(&self.sessions),
-            self.commands.clone(),
-        ));
+        // Every log line of the connection carries its session id, once the
+        // handshake has assigned one.
+        let span = tracing::info_span!("session", session = tracing::field::Empty);
+        tokio::spawn(
+            serve_connection(stream, Arc::clone(&self.sessions), self.commands.clone())
+                .instrument(span),
+        );
     }
 
     /// Connects in-process: the returned stream speaks the same protocol as

@@ -5,8 +5,10 @@ use std::process::ExitCode;
 
 use anyhow::Context as _;
 use clap::{Parser, Subcommand};
+use phigs_client::bench::{self, BenchConfig};
 use phigs_client::protocol::{ImageFormat, Operation, Reply};
-use phigs_client::{script, Client, ClientOptions, ServerAddr};
+use phigs_client::{inspect, script, Client, ClientOptions, ServerAddr};
+use tokio::io::DuplexStream;
 
 /// Command-line client of the Phigs graphics server.
 #[derive(Parser, Debug)]
@@ -58,6 +60,67 @@ enum Command {
     Node {
         #[command(subcommand)]
         command: NodeCommand,
+    },
+    /// Load the server with many sessions at once and report throughput
+    /// and latency.
+    ///
+    /// Each editing session replaces the elements of a structure of its
+    /// own, with a sync every --sync-every edits; fetching sessions fetch
+    /// the picture of a workstation showing every edited structure;
+    /// subscribed sessions follow every structure's changes. The bench's
+    /// structures (from --first-structure on) and workstation are deleted
+    /// and closed at the end.
+    Bench(BenchArgs),
+    /// Show the sessions, structures, workstations and nodes of a server,
+    /// or one structure's elements.
+    Inspect {
+        #[command(subcommand)]
+        what: Option<InspectCommand>,
+    },
+}
+
+#[derive(clap::Args, Debug)]
+struct BenchArgs {
+    /// Editing sessions.
+    #[arg(long, default_value_t = 4, value_name = "N")]
+    sessions: usize,
+    /// Sessions fetching pictures.
+    #[arg(long, default_value_t = 0, value_name = "M")]
+    fetchers: usize,
+    /// Sessions subscribed to structure events.
+    #[arg(long, default_value_t = 0, value_name = "S")]
+    subscribers: usize,
+    /// How long to run, in seconds.
+    #[arg(long, default_value_t = 10.0, value_name = "SECONDS")]
+    duration: f64,
+    /// Edits an editing session sends between two syncs.
+    #[arg(long, default_value_t = 64, value_name = "K")]
+    sync_every: usize,
+    /// Elements in each edited structure.
+    #[arg(long, default_value_t = 64, value_name = "N")]
+    elements: usize,
+    /// The bench's first structure identifier.
+    #[arg(long, default_value_t = 900_000, value_name = "ID")]
+    first_structure: i32,
+    /// The workstation the fetching sessions fetch.
+    #[arg(long, default_value_t = 60, value_name = "ID")]
+    workstation: i32,
+    /// Width and height of that workstation, in pixels.
+    #[arg(long, default_value_t = 256, value_name = "PIXELS")]
+    picture_size: u32,
+    /// Print the report as one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Subcommand, Debug)]
+enum InspectCommand {
+    /// Print a structure's elements as the PHIGS element inquiries give
+    /// them: number, type, size and content.
+    Structure {
+        /// The structure identifier.
+        #[arg(allow_negative_numbers = true)]
+        id: i32,
     },
 }
 
@@ -168,6 +231,18 @@ fn run(args: Args) -> anyhow::Result<bool> {
                         first_id,
                     },
             } => import_urdf(&args, file, *father, *first_id).await,
+            Command::Bench(bench) => run_bench(&args, bench).await,
+            Command::Inspect { what } => {
+                let mut client = connect(&args).await?;
+                match what {
+                    None => print!("{}", inspect::overview(&mut client).await?),
+                    Some(InspectCommand::Structure { id }) => {
+                        let lines = inspect::structure_elements(&mut client, *id).await?;
+                        print!("{}", inspect::element_table(*id, &lines));
+                    }
+                }
+                Ok(true)
+            }
         }
     })
 }
@@ -238,7 +313,52 @@ fn kind_label(kind: &phigs_client::protocol::NodeKindSpec) -> String {
     }
 }
 
-async fn connect(args: &Args) -> anyhow::Result<Client> {
+/// `phigs bench`: every session connects as `connect` would, to the same
+/// embedded server when there is no --server.
+async fn run_bench(args: &Args, bench_args: &BenchArgs) -> anyhow::Result<bool> {
+    let duration = std::time::Duration::try_from_secs_f64(bench_args.duration)
+        .context("--duration must be a number of seconds")?;
+    let config = BenchConfig {
+        editors: bench_args.sessions,
+        fetchers: bench_args.fetchers,
+        subscribers: bench_args.subscribers,
+        duration,
+        sync_every: bench_args.sync_every,
+        elements: bench_args.elements,
+        first_structure: bench_args.first_structure,
+        workstation: bench_args.workstation,
+        picture_size: bench_args.picture_size,
+    };
+    let mut options = options(args)?;
+    options.client_name = "phigs bench".to_owned();
+    let report = match &args.server {
+        Some(addr) => {
+            let addr = addr.clone();
+            bench::run(&config, move || {
+                let (addr, options) = (addr.clone(), options.clone());
+                async move { Client::connect(&addr, options).await }
+            })
+            .await?
+        }
+        None => {
+            let connect_in_process = embedded_server(&args.backend)?;
+            bench::run(&config, move || {
+                let stream = connect_in_process();
+                let options = options.clone();
+                async move { Client::over_stream(stream, options).await }
+            })
+            .await?
+        }
+    };
+    if bench_args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        print!("{}", report.table());
+    }
+    Ok(report.errors == 0)
+}
+
+fn options(args: &Args) -> anyhow::Result<ClientOptions> {
     let token = match &args.token_file {
         Some(path) => Some(
             std::fs::read_to_string(path)
@@ -248,21 +368,30 @@ async fn connect(args: &Args) -> anyhow::Result<Client> {
         ),
         None => None,
     };
-    let options = ClientOptions {
+    Ok(ClientOptions {
         token,
         client_name: "phigs".to_owned(),
         ..ClientOptions::default()
-    };
+    })
+}
+
+async fn connect(args: &Args) -> anyhow::Result<Client> {
+    let options = options(args)?;
     match &args.server {
         Some(addr) => Client::connect(addr, options)
             .await
             .with_context(|| format!("cannot connect to {addr}")),
-        None => embedded(&args.backend, options).await,
+        None => {
+            let connect_in_process = embedded_server(&args.backend)?;
+            Ok(Client::over_stream(connect_in_process(), options).await?)
+        }
     }
 }
 
+/// Starts a server in this process, on the current tokio runtime; the
+/// function returned makes a connection to it.
 #[cfg(feature = "embedded")]
-async fn embedded(backend: &str, options: ClientOptions) -> anyhow::Result<Client> {
+fn embedded_server(backend: &str) -> anyhow::Result<impl Fn() -> DuplexStream> {
     use phigs_server::{Server, ServerConfig};
     let backend = backend.parse().map_err(anyhow::Error::msg)?;
     let server = Server::start(ServerConfig {
@@ -271,11 +400,11 @@ async fn embedded(backend: &str, options: ClientOptions) -> anyhow::Result<Clien
     })
     .context("cannot start the embedded server")?;
     eprintln!("embedded server, renderer {}", server.renderer_name());
-    Ok(Client::over_stream(server.connect_in_process(), options).await?)
+    Ok(move || server.connect_in_process())
 }
 
 #[cfg(not(feature = "embedded"))]
-async fn embedded(_backend: &str, _options: ClientOptions) -> anyhow::Result<Client> {
+fn embedded_server(_backend: &str) -> anyhow::Result<fn() -> DuplexStream> {
     anyhow::bail!("this phigs was built without the embedded server: pass --server ADDR")
 }
 

@@ -9,7 +9,7 @@
 
 use phigs_protocol::{ErrorCode, Operation, PhigsError, Reply, ServerMessage};
 
-use super::{Actor, SessionId};
+use super::{session_ops, Actor, SessionId};
 use crate::workstation::Workstation;
 
 /// Why an operation was ignored: its error number and a message for people.
@@ -32,13 +32,29 @@ pub(super) enum Outcome {
 }
 
 impl Actor {
-    /// Applies `op` for `session` and reports its reply or error.
-    pub(super) fn apply(&mut self, session: SessionId, seq: u64, op: Operation) {
+    /// Applies `op` for `session` and reports its reply or error; returns
+    /// whether it was applied (with or without a warning).
+    pub(super) fn apply(&mut self, session: SessionId, seq: u64, op: Operation) -> bool {
         let name = op.name();
-        if !op.expects_reply() {
+        let workstation_change = if op.expects_reply() {
+            None
+        } else {
             self.model_version = self.model_version.wrapping_add(1);
+            session_ops::workstation_change(&op)
+        };
+        let journaled = self.journal_record(session, &op);
+        let outcome = self.try_apply(session, seq, op);
+        let applied = outcome.is_ok();
+        if !applied {
+            self.journal_refused(journaled);
         }
-        match self.try_apply(session, seq, op) {
+        if applied {
+            self.session_state(session).operations_applied += 1;
+            if let Some((id, change)) = workstation_change {
+                self.note_workstation_change(id, change);
+            }
+        }
+        match outcome {
             Ok(Outcome::Done | Outcome::Deferred) => {}
             Ok(Outcome::Reply(reply)) => self.send(session, ServerMessage::Reply { seq, reply }),
             Ok(Outcome::Warning((code, message))) | Err((code, message)) => {
@@ -46,6 +62,7 @@ impl Actor {
                 self.send(session, ServerMessage::Error { seq, error });
             }
         }
+        applied
     }
 
     fn try_apply(
@@ -260,11 +277,8 @@ impl Actor {
             op @ (Operation::Subscribe { .. }
             | Operation::Unsubscribe { .. }
             | Operation::InquireServerState
-            | Operation::InquireSessions
-            | Operation::AdminSnapshot) => Err(bad_argument(format!(
-                "{} is not implemented yet",
-                op.name()
-            ))),
+            | Operation::InquireSessions) => self.apply_session(session, op),
+            Operation::AdminSnapshot => self.admin_snapshot(),
         }
     }
 

@@ -451,7 +451,7 @@ impl Actor {
                     ErrorCode::LIMIT_EXCEEDED,
                     format!(
                         "structure {id} has {} elements in the archive, more than the {max_elements} \
-                         allowed; nothing was retrieved",
+                         allowed (max_elements_per_structure); nothing was retrieved",
                         elements.len()
                     ),
                 ));
@@ -469,8 +469,8 @@ impl Actor {
             return Err((
                 ErrorCode::LIMIT_EXCEEDED,
                 format!(
-                    "retrieving would make {} structures, more than the {max_structures} allowed; \
-                     nothing was retrieved",
+                    "retrieving would make {} structures, more than the {max_structures} allowed \
+                     (max_structures); nothing was retrieved",
                     self.store.len() + created.len()
                 ),
             ));

@@ -128,13 +128,21 @@ impl Actor {
                 require_mode(state, device, OperatingMode::Event)?;
                 let receiver = state.event_session;
                 let (status, path) = pick_at(&mut drawer, ws, state, point, aperture, 0)?;
+                let event = Event::Pick {
+                    workstation,
+                    device,
+                    status,
+                    path,
+                };
+                for (&other, follower) in &self.sessions {
+                    let follows = follower.topics.contains(&phigs_protocol::Topic::Input);
+                    if follows && other != session && Some(other) != receiver {
+                        if let Some(outbound) = &follower.outbound {
+                            outbound.send(ServerMessage::Event(event.clone()));
+                        }
+                    }
+                }
                 if let Some(receiver) = receiver {
-                    let event = Event::Pick {
-                        workstation,
-                        device,
-                        status,
-                        path,
-                    };
                     self.send(receiver, ServerMessage::Event(event));
                 }
                 Ok(Outcome::Done)

@@ -13,19 +13,24 @@
 
 mod apply;
 mod archive_ops;
+mod atomic;
+mod durable;
 mod input_ops;
 mod node_display;
 mod node_ops;
+mod outbound;
 mod playback;
 mod render_thread;
+mod session_ops;
+mod state_export;
 mod structure_ops;
 mod window_ops;
 mod workstation_ops;
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use phigs_protocol::handshake::Limits;
-use phigs_protocol::{Batch, ServerMessage};
+use phigs_protocol::{Batch, ServerMessage, Topic};
 use tokio::sync::mpsc;
 
 use crate::css::StructureStore;
@@ -33,13 +38,12 @@ use crate::render::{BackendChoice, Multisample};
 use crate::window::Notice;
 use crate::workstation::Workstation;
 
+pub use durable::Recovery;
+pub use outbound::{outbound, Outbound, OutboundReceiver, MAX_BATCHES_WAITING};
 pub use render_thread::{RenderThread, RenderThreadError};
 
 /// A session's identifier, unique for the server's lifetime.
 pub type SessionId = u64;
-
-/// Where the actor and the render thread send a session's messages.
-pub type Outbound = mpsc::UnboundedSender<ServerMessage>;
 
 /// What sessions ask of the actor.
 #[derive(Debug)]
@@ -50,6 +54,8 @@ pub enum Command {
         session: SessionId,
         /// Where its messages go.
         outbound: Outbound,
+        /// The name its client gave in the handshake.
+        client_name: String,
     },
     /// Operations from a session, applied in order.
     Batch {
@@ -77,6 +83,12 @@ struct SessionState {
     archive: archive_ops::SessionArchives,
     /// Whether the session gets `Event::NodesChanged`.
     node_events: bool,
+    /// The name its client gave in the handshake.
+    client_name: String,
+    /// What it follows, but the nodes (`node_events`).
+    topics: BTreeSet<Topic>,
+    /// Operations it sent that were applied.
+    operations_applied: u64,
 }
 
 /// The actor's state.
@@ -105,6 +117,14 @@ pub struct Actor {
     notices: mpsc::UnboundedSender<Notice>,
     /// The other end, taken by [`Actor::run`].
     notice_receiver: Option<mpsc::UnboundedReceiver<Notice>>,
+    /// The workstations the batch being applied changed, for
+    /// `Event::WorkstationChanged`.
+    workstation_changes: BTreeMap<i32, phigs_protocol::WorkstationChange>,
+    /// While an atomic batch is applied: what it will answer once it
+    /// commits.
+    atomic: Option<atomic::Held>,
+    /// The journal, when the server keeps its state (`--state-dir`).
+    durable: Option<durable::Durable>,
 }
 
 impl Actor {
@@ -133,6 +153,9 @@ impl Actor {
             windows: HashMap::new(),
             notices,
             notice_receiver: Some(notice_receiver),
+            durable: None,
+            workstation_changes: BTreeMap::new(),
+            atomic: None,
         }
     }
 
@@ -161,42 +184,61 @@ impl Actor {
     /// Applies one command.
     pub fn handle(&mut self, command: Command) {
         match command {
-            Command::Open { session, outbound } => {
-                self.sessions.insert(
-                    session,
-                    SessionState {
-                        outbound: Some(outbound),
-                        ..SessionState::default()
-                    },
-                );
-            }
-            Command::Batch { session, batch, .. } => {
-                for (seq, op) in (batch.first_seq..).zip(batch.ops) {
-                    self.apply(session, seq, op);
+            Command::Open {
+                session,
+                outbound,
+                client_name,
+            } => self.open_session(session, outbound, client_name),
+            Command::Batch {
+                session,
+                batch,
+                atomic,
+            } => {
+                let applied = if atomic {
+                    self.apply_atomic(session, batch)
+                } else {
+                    for (seq, op) in (batch.first_seq..).zip(batch.ops) {
+                        self.apply(session, seq, op);
+                    }
+                    true
+                };
+                if applied {
+                    self.journal_commit();
+                    self.refresh_windows();
+                    self.flush_events(session);
+                } else {
+                    self.journal_discard();
                 }
-                self.refresh_windows();
-                self.flush_node_edits(session);
+                if let Some(outbound) = self.sessions.get(&session).and_then(|s| s.outbound.as_ref())
+                {
+                    outbound.batch_done();
+                }
             }
             Command::Close { session } => {
-                if let Some(state) = self.sessions.remove(&session) {
-                    if let Some(id) = state.open_structure {
-                        self.open_structures.remove(&id);
-                    }
-                    self.archive_files.close_session(&state.archive);
+                let open = self.sessions.get(&session).and_then(|s| s.open_structure);
+                if open.is_some() {
+                    self.journal_record(session, &phigs_protocol::Operation::CloseStructure);
                 }
+                self.close_session(session);
+                self.journal_commit();
             }
         }
     }
 
-    fn send(&self, session: SessionId, message: ServerMessage) {
+    fn send(&mut self, session: SessionId, message: ServerMessage) {
+        if let Some(held) = self.atomic.as_mut() {
+            if held.session == session {
+                held.messages.push(message);
+                return;
+            }
+        }
+        self.journal_before_reply();
         let outbound = self
             .sessions
             .get(&session)
             .and_then(|s| s.outbound.as_ref());
         if let Some(outbound) = outbound {
-            // A closed receiver means the connection is going away; the
-            // message has nobody left to read it.
-            let _ = outbound.send(message);
+            outbound.send(message);
         }
     }
 }

@@ -65,7 +65,7 @@ use crate::hierarchy::{
 pub(super) const MAX_IK_ITERATIONS: u32 = 10_000;
 
 /// The hierarchy and the application's identifiers of its nodes.
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub(super) struct Nodes {
     pub(super) hierarchy: Hierarchy,
     pub(super) by_id: HashMap<i32, NodeId>,
@@ -149,6 +149,20 @@ impl Nodes {
             return Err((
                 ErrorCode::NODE_ID_IN_USE,
                 format!("node identifier {id} is in use"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Refuses a new node when the hierarchy holds `max_nodes` already.
+    fn check_room(&self, max_nodes: usize) -> Result<(), Failure> {
+        if self.hierarchy.len() >= max_nodes {
+            return Err((
+                ErrorCode::LIMIT_EXCEEDED,
+                format!(
+                    "the hierarchy already holds {} nodes, the most allowed (max_nodes)",
+                    self.hierarchy.len()
+                ),
             ));
         }
         Ok(())
@@ -248,6 +262,7 @@ impl Actor {
         ) {
             return self.apply_playback(session, op);
         }
+        let max_nodes = self.limits.max_nodes as usize;
         let nodes = &mut self.nodes;
         match op {
             Operation::NodeCreate {
@@ -258,6 +273,7 @@ impl Actor {
                 initial,
             } => {
                 nodes.check_free_id(id)?;
+                nodes.check_room(max_nodes)?;
                 let father = nodes.node(father)?;
                 let node = nodes
                     .hierarchy
@@ -273,6 +289,7 @@ impl Actor {
                 initial,
             } => {
                 nodes.check_free_id(id)?;
+                nodes.check_room(max_nodes)?;
                 let father = nodes.node(father)?;
                 let shared = nodes.node(shared)?;
                 let node = nodes
@@ -638,7 +655,7 @@ fn node_kind(spec: NodeKindSpec) -> NodeKind {
 }
 
 /// The wire form of a node type.
-fn node_kind_spec(kind: &NodeKind) -> NodeKindSpec {
+pub(super) fn node_kind_spec(kind: &NodeKind) -> NodeKindSpec {
     match kind {
         NodeKind::Neutral => NodeKindSpec::Neutral,
         NodeKind::Joint { kind, limits } => NodeKindSpec::Joint {
@@ -668,7 +685,7 @@ fn matrix(transform: &Transform3) -> DMat4 {
 }
 
 /// The wire form of a matrix.
-fn transform3(m: &DMat4) -> Transform3 {
+pub(super) fn transform3(m: &DMat4) -> Transform3 {
     Transform3 {
         rows: m.transpose().to_cols_array_2d(),
     }

@@ -40,9 +40,11 @@ const DECOMPOSITION_TOLERANCE: f64 = 1e-9;
 
 /// The animation: tracks by node and the player that maps wall time to
 /// animation time.
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub(super) struct Playback {
     tracks: BTreeMap<NodeId, Track>,
+    /// The tracks as the application gave them, for the state export.
+    specs: BTreeMap<NodeId, KeyframeTrack>,
     player: Player,
     looped: bool,
     epoch: Instant,
@@ -52,6 +54,7 @@ impl Default for Playback {
     fn default() -> Self {
         Playback {
             tracks: BTreeMap::new(),
+            specs: BTreeMap::new(),
             player: Player::new(0.0, 0.0)
                 .unwrap_or_else(|_| unreachable!("time 0 and rate 0 are finite")),
             looped: false,
@@ -89,8 +92,23 @@ impl Playback {
         self.follow_range(wall);
     }
 
+    /// Keeps the track of `node` as the application gave it.
+    pub(super) fn keep_spec(&mut self, node: NodeId, spec: KeyframeTrack) {
+        if spec == KeyframeTrack::None {
+            self.specs.remove(&node);
+        } else {
+            self.specs.insert(node, spec);
+        }
+    }
+
+    /// The tracks as the application gave them, by node.
+    pub(super) fn specs(&self) -> impl Iterator<Item = (&NodeId, &KeyframeTrack)> {
+        self.specs.iter()
+    }
+
     /// Forgets the track of a deleted node.
     pub(super) fn forget(&mut self, node: NodeId, wall: f64) {
+        self.specs.remove(&node);
         if self.tracks.remove(&node).is_some() {
             self.follow_range(wall);
         }
@@ -258,8 +276,9 @@ impl Actor {
                     .hierarchy
                     .kind(node)
                     .map_err(|e| (ErrorCode::UNKNOWN_NODE, e.to_string()))?;
-                let track = track_of(kind, &track)?;
-                self.playback.set_track(node, track, wall);
+                let parsed = track_of(kind, &track)?;
+                self.playback.set_track(node, parsed, wall);
+                self.playback.keep_spec(node, track);
                 self.nodes.edited.push(id);
             }
             Operation::NodePlay { rate, looped } => {
@@ -336,8 +355,7 @@ impl Actor {
                 continue;
             }
             if let Some(outbound) = &state.outbound {
-                // A closed receiver means the connection is going away.
-                let _ = outbound.send(ServerMessage::Event(Event::NodesChanged {
+                outbound.send(ServerMessage::Event(Event::NodesChanged {
                     by,
                     nodes: nodes.clone(),
                 }));

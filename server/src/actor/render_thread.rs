@@ -120,7 +120,7 @@ impl RenderThread {
                 "fetch_image",
                 "the render thread has stopped",
             );
-            let _ = job.outbound.send(ServerMessage::Error {
+            job.outbound.send(ServerMessage::Error {
                 seq: job.seq,
                 error,
             });
@@ -174,5 +174,5 @@ fn run_job(renderer: &mut dyn Renderer, cache: &mut TessellationCache, job: Rend
             error: PhigsError::new(ErrorCode::RENDER_FAILED, "fetch_image", e.to_string()),
         },
     };
-    let _ = job.outbound.send(message);
+    job.outbound.send(message);
 }

@@ -491,7 +491,8 @@ impl Actor {
             return Err((
                 ErrorCode::LIMIT_EXCEEDED,
                 format!(
-                    "structure {id} has {len} elements; {more} more would pass the {max} allowed"
+                    "structure {id} has {len} elements; {more} more would pass the {max} allowed \
+                     (max_elements_per_structure)"
                 ),
             ));
         }
@@ -503,7 +504,7 @@ impl Actor {
             return Err((
                 ErrorCode::LIMIT_EXCEEDED,
                 format!(
-                    "the store already holds {} structures, the most allowed",
+                    "the store already holds {} structures, the most allowed (max_structures)",
                     self.store.len()
                 ),
             ));

@@ -23,7 +23,7 @@
 //! Window events go to the opening session only: a session that ended
 //! leaves its workstations open, and their events then go nowhere.
 
-use phigs_protocol::{ErrorCode, Event, ServerMessage};
+use phigs_protocol::{ErrorCode, Event, ServerMessage, Topic, WorkstationChange};
 
 use super::apply::Failure;
 use super::{Actor, SessionId};
@@ -169,7 +169,18 @@ impl Actor {
                 Event::WorkstationClosed { workstation: id }
             }
         };
+        let change = match event {
+            Event::WorkstationResized { width, height, .. } => {
+                WorkstationChange::Resized { width, height }
+            }
+            _ => WorkstationChange::Closed,
+        };
         self.send(owner, ServerMessage::Event(event));
+        self.publish(None, Topic::Workstations, &|| Event::WorkstationChanged {
+            by: None,
+            workstation: id,
+            change,
+        });
     }
 }
 

@@ -266,7 +266,7 @@ impl Actor {
                     seq,
                     outbound: self.outbound(session)?,
                 };
-                self.render.submit(job);
+                self.submit_render(session, job);
                 Ok(Outcome::Deferred)
             }
             Operation::InquireTraversalTrace { workstation } => {
@@ -302,7 +302,7 @@ impl Actor {
             return Err((
                 ErrorCode::MAX_WS,
                 format!(
-                    "{} workstations are open, the most this server allows",
+                    "{} workstations are open, the most this server allows (max_workstations)",
                     self.workstations.len()
                 ),
             ));
@@ -321,7 +321,7 @@ impl Actor {
                 ErrorCode::NO_OPEN_WS,
                 format!(
                     "a {width}x{height} workstation is outside the allowed size \
-                     (1 to {} pixels)",
+                     (1 to {} pixels, max_workstation_pixels)",
                     self.limits.max_workstation_pixels
                 ),
             ));
@@ -355,7 +355,7 @@ impl Actor {
                 ErrorCode::LIMIT_EXCEEDED,
                 format!(
                     "structure {structure} does not exist and the store already holds \
-                     {max} structures, the most allowed"
+                     {max} structures, the most allowed (max_structures)"
                 ),
             ));
         }

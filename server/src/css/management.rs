@@ -256,7 +256,7 @@ impl StructureStore {
             return Err((
                 ErrorCode::LIMIT_EXCEEDED,
                 format!(
-                    "the store already holds {} structures, the most allowed",
+                    "the store already holds {} structures, the most allowed (max_structures)",
                     self.len()
                 ),
             ));
@@ -275,6 +275,7 @@ impl StructureStore {
         };
         let elements = source.elements.take();
         let children = std::mem::take(&mut source.children);
+        self.touch(from);
         for (&child, &count) in &children {
             self.unlink_referrer(from, child, count);
         }
@@ -293,6 +294,7 @@ impl StructureStore {
             let Some(structure) = self.structures.get_mut(&parent) else {
                 continue;
             };
+            self.touched.push(parent);
             let mut count = 0;
             for element in structure.elements.iter_mut() {
                 if *element == Element::ExecuteStructure(from) {
@@ -318,6 +320,7 @@ impl StructureStore {
             let removed = structure
                 .elements
                 .remove_where(|e| *e == Element::ExecuteStructure(id));
+            self.touched.push(parent);
             self.unlink(parent, id, u32::try_from(removed.len()).unwrap_or(u32::MAX));
             effects
                 .removed

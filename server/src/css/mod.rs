@@ -98,6 +98,9 @@ pub struct StructureStore {
     /// For each executed structure, the structures executing it, with how
     /// many of their elements do.
     referrers: HashMap<i32, BTreeMap<i32, u32>>,
+    /// The structures created, changed or deleted since the last
+    /// [`StructureStore::take_touched`], possibly repeated.
+    touched: Vec<i32>,
 }
 
 impl StructureStore {
@@ -148,7 +151,23 @@ impl StructureStore {
             return false;
         }
         self.structures.insert(id, Structure::default());
+        self.touch(id);
         true
+    }
+
+    /// The structures created, changed or deleted since the last call,
+    /// ascending, each once; a structure that no longer exists was deleted.
+    pub fn take_touched(&mut self) -> Vec<i32> {
+        let mut touched = std::mem::take(&mut self.touched);
+        touched.sort_unstable();
+        touched.dedup();
+        touched
+    }
+
+    fn touch(&mut self, id: i32) {
+        if self.touched.last() != Some(&id) {
+            self.touched.push(id);
+        }
     }
 
     /// Inserts `element` after position `after` (0 inserts first; clamped)
@@ -160,6 +179,7 @@ impl StructureStore {
         let at = after.min(structure.len());
         let child = element.executed_structure();
         structure.elements.insert(at, element);
+        self.touch(id);
         if let Some(child) = child {
             self.link(id, child, 1);
         }
@@ -183,6 +203,7 @@ impl StructureStore {
             .filter_map(Element::executed_structure)
             .collect();
         structure.elements.insert_many(at, elements);
+        self.touch(id);
         for child in children {
             self.link(id, child, 1);
         }
@@ -197,6 +218,7 @@ impl StructureStore {
         let index = position.checked_sub(1)?;
         let child = element.executed_structure();
         let old = structure.elements.replace(index, element).ok()?;
+        self.touch(id);
         if let Some(child) = old.executed_structure() {
             self.unlink(id, child, 1);
         }
@@ -215,6 +237,9 @@ impl StructureStore {
         let removed = structure
             .elements
             .remove_range(first.max(1) - 1, last.min(structure.len()));
+        if !removed.is_empty() {
+            self.touch(id);
+        }
         for child in removed.iter().filter_map(Element::executed_structure) {
             self.unlink(id, child, 1);
         }
@@ -228,6 +253,7 @@ impl StructureStore {
         };
         structure.elements.clear();
         let children = std::mem::take(&mut structure.children);
+        self.touch(id);
         for (child, count) in children {
             self.unlink_referrer(id, child, count);
         }

@@ -116,7 +116,7 @@ fn check(op: &Operation, max_points: usize) -> Result<(), Refusal> {
             if total > max_points {
                 return Err((
                     ErrorCode::LIMIT_EXCEEDED,
-                    format!("{total} points in all is more than the {max_points} allowed"),
+                    format!("{total} points in all is more than the {max_points} allowed (max_points_per_primitive)"),
                 ));
             }
             sets.iter().try_for_each(|set| geometry(set, max_points))
@@ -248,7 +248,7 @@ fn cell_array(
     if cells > max_cells as u64 {
         return Err((
             ErrorCode::LIMIT_EXCEEDED,
-            format!("{cells} cells is more than the {max_cells} allowed"),
+            format!("{cells} cells is more than the {max_cells} allowed (max_points_per_primitive)"),
         ));
     }
     if colours.len() as u64 != cells {
@@ -267,7 +267,10 @@ fn geometry(points: &Points3, max: usize) -> Result<(), Refusal> {
     if points.len() > max {
         return Err((
             ErrorCode::LIMIT_EXCEEDED,
-            format!("{} points is more than the {max} allowed", points.len()),
+            format!(
+                "{} points is more than the {max} allowed (max_points_per_primitive)",
+                points.len()
+            ),
         ));
     }
     if let Some(i) = points

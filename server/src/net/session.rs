@@ -1,6 +1,6 @@
 //! One client connection: handshake, frame reader, writer task.
 
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -12,14 +12,12 @@ use phigs_protocol::{
 use tokio::io::{AsyncRead, AsyncReadExt, AsyncWrite, AsyncWriteExt};
 use tokio::sync::mpsc;
 
-use crate::actor::{Command, SessionId};
+use crate::actor::{outbound, Command, Outbound, OutboundReceiver, SessionId};
 
 /// Longest a client may take to send its magic bytes and hello.
 const HANDSHAKE_TIMEOUT: Duration = Duration::from_secs(10);
 /// Largest hello frame accepted.
 const MAX_HELLO_BYTES: usize = 64 << 10;
-/// Bytes of encoded replies gathered before a write.
-const WRITE_CHUNK: usize = 256 << 10;
 
 /// What every session of a server shares.
 #[derive(Debug)]
@@ -30,6 +28,32 @@ pub struct SessionConfig {
     pub token: Option<String>,
     /// The source of session identifiers.
     pub next_session: AtomicU64,
+    /// Sessions past their handshake and not yet ended, at most
+    /// `limits.max_sessions`.
+    pub live_sessions: AtomicUsize,
+}
+
+/// A place among the `max_sessions` sessions, given back when dropped.
+struct SessionSlot(Arc<SessionConfig>);
+
+impl SessionSlot {
+    /// Takes a place, if one is free.
+    fn take(config: &Arc<SessionConfig>) -> Option<Self> {
+        let max = config.limits.max_sessions as usize;
+        config
+            .live_sessions
+            .fetch_update(Ordering::AcqRel, Ordering::Acquire, |n| {
+                (n < max).then_some(n + 1)
+            })
+            .ok()
+            .map(|_| Self(Arc::clone(config)))
+    }
+}
+
+impl Drop for SessionSlot {
+    fn drop(&mut self) {
+        self.0.live_sessions.fetch_sub(1, Ordering::AcqRel);
+    }
 }
 
 /// Serves one connection until it closes.
@@ -41,13 +65,13 @@ pub(crate) async fn serve_connection<S>(
     S: AsyncRead + AsyncWrite + Send + 'static,
 {
     let (mut reader, mut writer) = tokio::io::split(stream);
-    let session = match tokio::time::timeout(
+    let (session, client_name, _slot) = match tokio::time::timeout(
         HANDSHAKE_TIMEOUT,
         handshake(&mut reader, &mut writer, &config),
     )
     .await
     {
-        Ok(Ok(session)) => session,
+        Ok(Ok(opened)) => opened,
         Ok(Err(error)) => {
             tracing::info!(%error, "handshake refused");
             let reply = HandshakeReply::Refused { error };
@@ -60,12 +84,14 @@ pub(crate) async fn serve_connection<S>(
             return;
         }
     };
+    tracing::Span::current().record("session", session);
 
-    let (outbound, outbound_rx) = mpsc::unbounded_channel();
+    let (outbound, outbound_rx) = outbound(config.limits.max_pending_bytes);
     let writer_task = tokio::spawn(write_loop(writer, outbound_rx));
     let opened = Command::Open {
         session,
         outbound: outbound.clone(),
+        client_name,
     };
     if commands.send(opened).await.is_ok() {
         read_loop(&mut reader, session, &config, &commands, &outbound).await;
@@ -76,11 +102,13 @@ pub(crate) async fn serve_connection<S>(
     tracing::debug!(session, "session ended");
 }
 
+/// Runs the handshake; the new session's identifier, its client's name and
+/// its place among the sessions.
 async fn handshake<R, W>(
     reader: &mut R,
     writer: &mut W,
-    config: &SessionConfig,
-) -> Result<SessionId, PhigsError>
+    config: &Arc<SessionConfig>,
+) -> Result<(SessionId, String, SessionSlot), PhigsError>
 where
     R: AsyncRead + Unpin,
     W: AsyncWrite + Unpin,
@@ -111,6 +139,16 @@ where
             return Err(refuse("authentication failed"));
         }
     }
+    let slot = SessionSlot::take(config).ok_or_else(|| {
+        PhigsError::new(
+            ErrorCode::LIMIT_EXCEEDED,
+            "handshake",
+            format!(
+                "the server already has {} sessions, the most it allows (max_sessions)",
+                config.limits.max_sessions
+            ),
+        )
+    })?;
     let session = config.next_session.fetch_add(1, Ordering::Relaxed);
     let welcome = HandshakeReply::Welcome(Welcome {
         server_version: env!("CARGO_PKG_VERSION").to_owned(),
@@ -126,7 +164,7 @@ where
         .await
         .map_err(|e| refuse(&format!("cannot send the welcome: {e}")))?;
     tracing::debug!(session, client = %hello.client_name, "session opened");
-    Ok(session)
+    Ok((session, hello.client_name, slot))
 }
 
 async fn read_loop<R: AsyncRead + Unpin>(
@@ -134,12 +172,16 @@ async fn read_loop<R: AsyncRead + Unpin>(
     session: SessionId,
     config: &SessionConfig,
     commands: &mpsc::Sender<Command>,
-    outbound: &mpsc::UnboundedSender<ServerMessage>,
+    outbound: &Outbound,
 ) {
     let max = config.limits.max_frame_bytes as usize;
     let mut reader = tokio::io::BufReader::with_capacity(64 << 10, reader);
     let mut body = Vec::new();
     loop {
+        // Backpressure and fairness: no more requests while the client is
+        // not reading its answers, or while this session already has its
+        // share of batches waiting for the actor.
+        outbound.ready_for_requests().await;
         match wire::read_frame_into(&mut reader, &mut body, max).await {
             Ok(false) => return,
             Ok(true) => {}
@@ -149,7 +191,7 @@ async fn read_loop<R: AsyncRead + Unpin>(
                     "frame",
                     format!("frame of {len} bytes exceeds the maximum of {max} bytes"),
                 );
-                let _ = outbound.send(ServerMessage::Event(Event::Closing { error }));
+                outbound.send(ServerMessage::Event(Event::Closing { error }));
                 return;
             }
             Err(error) => {
@@ -168,6 +210,7 @@ async fn read_loop<R: AsyncRead + Unpin>(
                     batch,
                     atomic,
                 };
+                outbound.batch_queued();
                 if commands.send(command).await.is_err() {
                     return;
                 }
@@ -178,31 +221,19 @@ async fn read_loop<R: AsyncRead + Unpin>(
                     "frame",
                     format!("frame ignored: {e}"),
                 );
-                let _ = outbound.send(ServerMessage::FrameRejected { error });
+                outbound.send(ServerMessage::FrameRejected { error });
             }
         }
     }
 }
 
-async fn write_loop<W: AsyncWrite + Unpin>(
-    mut writer: W,
-    mut messages: mpsc::UnboundedReceiver<ServerMessage>,
-) {
-    let mut buf = Vec::with_capacity(WRITE_CHUNK);
-    while let Some(message) = messages.recv().await {
-        buf.clear();
-        let mut next = Some(message);
-        while let Some(message) = next.take() {
-            if let Err(error) = frame::encode_frame(&message, &mut buf) {
-                tracing::error!(%error, "cannot encode a reply");
-            }
-            if buf.len() < WRITE_CHUNK {
-                next = messages.try_recv().ok();
-            }
-        }
+async fn write_loop<W: AsyncWrite + Unpin>(mut writer: W, messages: OutboundReceiver) {
+    let mut buf = Vec::new();
+    while messages.take(&mut buf).await {
         if writer.write_all(&buf).await.is_err() || writer.flush().await.is_err() {
             return;
         }
+        messages.written();
     }
     let _ = writer.shutdown().await;
 }

@@ -715,6 +715,11 @@ impl Workstation {
         }
     }
 
+    /// The HLHSR mode last set, current or pending.
+    pub fn requested_hlhsr_mode(&self) -> HlhsrMode {
+        self.requested_hlhsr_mode
+    }
+
     /// The current HLHSR mode, the one pictures are drawn with.
     pub fn current_hlhsr_mode(&self) -> HlhsrMode {
         self.current_hlhsr_mode

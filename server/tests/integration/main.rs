@@ -3,11 +3,17 @@
 
 mod archive;
 mod bad_input;
+mod durability_crash;
+mod durability_restart;
 mod end_to_end;
 mod hierarchy_kinematics;
+mod invariants;
 mod nodes;
 mod nodes_display;
 mod pick;
+mod security;
+mod sessions_flow;
+mod sessions_sharing;
 mod structure_editing;
 mod structure_inquiry;
 mod structure_management;
