@@ -18,8 +18,8 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let limits = phigs_fuzz::fuzz_limits();
-    let render = RenderThread::spawn(BackendChoice::Cpu, Multisample::Off)
-        .expect("the cpu renderer starts");
+    let render =
+        RenderThread::spawn(BackendChoice::Cpu, Multisample::Off).expect("the cpu renderer starts");
     let mut actor = Actor::new(limits, render, (BackendChoice::Cpu, Multisample::Off));
     let (sender, _receiver) = outbound(limits.max_pending_bytes);
     actor.handle(Command::Open {

@@ -72,3 +72,34 @@ fn applicable(op: &Operation) -> bool {
             }
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn encoded_operations_read_back_and_windows_are_left_out() {
+        let ops = vec![
+            Operation::OpenStructure { id: 7 },
+            Operation::Polyline3 {
+                points: vec![[0.0, 1.0, 2.0], [3.0, 4.0, 5.0]].into(),
+            },
+            Operation::CloseStructure,
+        ];
+        let window = Operation::OpenWorkstation {
+            id: 1,
+            kind: WorkstationType::Window {
+                width: 8,
+                height: 8,
+                title: "w".into(),
+            },
+        };
+        let mut data = Vec::new();
+        for op in ops.iter().chain([&window]) {
+            data.extend(encode_operation(op).unwrap());
+        }
+        // A torn last operation is not read.
+        data.extend([2, 4, 0, 1]);
+        assert_eq!(operations(&data), ops);
+    }
+}

@@ -77,6 +77,19 @@ enum Command {
         #[command(subcommand)]
         what: Option<InspectCommand>,
     },
+    /// Administer a running daemon.
+    Admin {
+        #[command(subcommand)]
+        command: AdminCommand,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum AdminCommand {
+    /// Make the daemon write a snapshot of its state to its state
+    /// directory now and start a new journal (the daemon must run with
+    /// --state-dir).
+    Snapshot,
 }
 
 #[derive(clap::Args, Debug)]
@@ -242,6 +255,18 @@ fn run(args: Args) -> anyhow::Result<bool> {
                     }
                 }
                 Ok(true)
+            }
+            Command::Admin {
+                command: AdminCommand::Snapshot,
+            } => {
+                let mut client = connect(&args).await?;
+                match client.request(Operation::AdminSnapshot).await? {
+                    Reply::SnapshotWritten { operations, bytes } => {
+                        println!("snapshot written: {operations} operations, {bytes} bytes");
+                        Ok(true)
+                    }
+                    other => anyhow::bail!("unexpected reply to admin_snapshot: {other:?}"),
+                }
             }
         }
     })

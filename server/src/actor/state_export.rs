@@ -150,7 +150,7 @@ impl Actor {
             .nodes
             .cameras
             .iter()
-            .map(|(&node, spec)| (self.node_number(node), spec.clone()))
+            .map(|(&node, spec)| (self.node_number(node), *spec))
             .collect();
         cameras.sort_by_key(|(id, _)| *id);
         ops.extend(
@@ -370,7 +370,7 @@ fn export_tables(id: i32, ws: &Workstation, ops: &mut Vec<Operation>) {
             ops.push(Operation::SetViewRepresentation3 {
                 workstation: id,
                 index,
-                representation: entry.current.clone(),
+                representation: entry.current,
             });
         }
     }
@@ -446,7 +446,7 @@ fn export_update_state(id: i32, ws: &Workstation, ops: &mut Vec<Operation>) {
             ops.push(Operation::SetViewRepresentation3 {
                 workstation: id,
                 index,
-                representation: entry.requested.clone(),
+                representation: entry.requested,
             });
         }
     }
@@ -470,6 +470,7 @@ fn export_update_state(id: i32, ws: &Workstation, ops: &mut Vec<Operation>) {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use phigs_protocol::handshake::Limits;
     use phigs_protocol::Operation;

@@ -369,6 +369,7 @@ fn write_durably(dir: &Path, tmp: &str, name: &str, bytes: &[u8]) -> io::Result<
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

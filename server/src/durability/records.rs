@@ -110,6 +110,7 @@ impl<'a> RecordReader<'a> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -48,6 +48,10 @@ async fn sigkill_during_a_flood_loses_no_acknowledged_edit() {
     let daemon = kept_daemon(state.path(), "always");
     let mut client = daemon.client(&daemon.unix).await;
     let found = elements(&mut client, 1).await;
+    eprintln!(
+        "{sent} edits sent, {acknowledged} acknowledged, {} recovered",
+        found.len()
+    );
     assert!(
         found.len() as u32 >= acknowledged,
         "{} elements recovered, {acknowledged} acknowledged",

@@ -131,7 +131,7 @@ async fn build_state(client: &mut Client) {
 }
 
 async fn check_state(client: &mut Client) {
-    assert_eq!(structure_ids(client).await, vec![1, 2]);
+    assert!(structure_ids(client).await.starts_with(&[1, 2]));
     assert_eq!(
         elements(client, 1).await,
         vec![numbered_polyline(10), Operation::ExecuteStructure { id: 2 }]

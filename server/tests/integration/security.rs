@@ -244,33 +244,61 @@ fn without_a_token_the_daemon_says_it_listens_on_loopback_only() {
     );
 }
 
-#[test]
-fn json_logs_are_one_object_a_line() {
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn json_logs_are_one_object_a_line_with_the_session_id() {
     let mut child = Command::new(env!("CARGO_BIN_EXE_phigsd"))
         .args(["--listen", "tcp:127.0.0.1:0", "--backend", "cpu"])
         .args(["--log-format", "json"])
-        .env("RUST_LOG", "info")
+        .env("RUST_LOG", "debug")
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
     let stderr = child.stderr.take().unwrap();
-    let mut lines = Vec::new();
-    for line in BufReader::new(stderr).lines() {
-        let line = line.unwrap();
-        let listening = line.contains("listening on");
-        lines.push(line);
-        if listening {
-            break;
+    let (lines_tx, mut lines) = tokio::sync::mpsc::unbounded_channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            if lines_tx.send(line).is_err() {
+                return;
+            }
         }
-    }
+    });
+    let mut seen = Vec::new();
+    let addr = loop {
+        let line = tokio::time::timeout(Duration::from_secs(30), lines.recv())
+            .await
+            .unwrap()
+            .expect("phigsd exited before listening");
+        seen.push(line.clone());
+        if let Some(rest) = line.split("listening on ").nth(1) {
+            let addr: String = rest.chars().take_while(|c| *c != '"').collect();
+            break addr;
+        }
+    };
+    let client = Client::connect(&addr.parse().unwrap(), ClientOptions::default())
+        .await
+        .unwrap();
+    let session = client.welcome().session_id;
+    drop(client);
+    let ended = loop {
+        let line = tokio::time::timeout(Duration::from_secs(30), lines.recv())
+            .await
+            .unwrap()
+            .expect("phigsd exited");
+        seen.push(line.clone());
+        if line.contains("session ended") {
+            break line;
+        }
+    };
     let _ = child.kill();
     let _ = child.wait();
-    for line in &lines {
+    for line in &seen {
         let value: serde_json::Value = serde_json::from_str(line).unwrap();
         assert!(value["level"].is_string(), "{line}");
         assert!(value["fields"]["message"].is_string(), "{line}");
     }
-    assert!(lines.len() >= 2, "{lines:?}");
+    let ended: serde_json::Value = serde_json::from_str(&ended).unwrap();
+    assert_eq!(ended["span"]["name"], "session", "{ended}");
+    assert_eq!(ended["span"]["session"], session, "{ended}");
 }
 
 /// Limits small enough to reach in a test; `phigsd` gets them as flags.
