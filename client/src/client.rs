@@ -241,6 +241,8 @@ impl Client {
         }
         self.writer.write_all(&out).await?;
         self.writer.flush().await?;
+        // The operations queued next follow the batch's.
+        self.batch = BatchEncoder::new(self.next_seq);
         Ok(seqs)
     }
 

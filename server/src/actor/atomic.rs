@@ -20,9 +20,7 @@
 
 use std::collections::{BTreeMap, HashMap};
 
-use phigs_protocol::{
-    Batch, ErrorCode, Operation, PhigsError, ServerMessage, WorkstationType,
-};
+use phigs_protocol::{Batch, ErrorCode, Operation, PhigsError, ServerMessage, WorkstationType};
 
 use super::render_thread::RenderJob;
 use super::session_ops::{SessionSaved, SessionSnapshot};
@@ -202,5 +200,62 @@ impl Actor {
             }
         }
         self.model_version = self.model_version.wrapping_add(1);
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used)]
+mod tests {
+    use phigs_protocol::handshake::Limits;
+
+    use super::*;
+    use crate::actor::{outbound, Command, RenderThread};
+    use crate::render::{BackendChoice, Multisample};
+
+    #[tokio::test]
+    async fn a_refused_operation_rolls_the_batch_back() {
+        let choice = (BackendChoice::Cpu, Multisample::Off);
+        let render = RenderThread::spawn(choice.0, choice.1).unwrap();
+        let mut actor = Actor::new(Limits::default(), render, choice);
+        let (tx, rx) = outbound(1 << 20);
+        actor.handle(Command::Open {
+            session: 1,
+            outbound: tx,
+            client_name: "test".to_owned(),
+        });
+        let ops = vec![
+            Operation::OpenStructure { id: 1 },
+            Operation::InquireOpenStructure,
+            Operation::AdminSnapshot,
+        ];
+        actor.handle(Command::Batch {
+            session: 1,
+            batch: Batch { first_seq: 1, ops },
+            atomic: true,
+        });
+        assert!(actor.store.is_empty());
+        let mut buf = Vec::new();
+        assert!(rx.take(&mut buf).await);
+        let mut messages = Vec::new();
+        let mut bytes = &buf[..];
+        while let [a, b, c, d, rest @ ..] = bytes {
+            let len = u32::from_le_bytes([*a, *b, *c, *d]) as usize;
+            let message: ServerMessage = phigs_protocol::codec::decode(&rest[..len]).unwrap();
+            messages.push(message);
+            bytes = &rest[len..];
+        }
+        let codes: Vec<(u64, ErrorCode)> = messages
+            .iter()
+            .map(|message| match message {
+                ServerMessage::Error { seq, error } => (*seq, error.code),
+                other => panic!("only errors: {other:?}"),
+            })
+            .collect();
+        assert_eq!(
+            codes,
+            vec![(2, ErrorCode::ROLLED_BACK), (3, ErrorCode::BAD_ARGUMENT)]
+        );
+        assert_eq!(actor.session_state(1).open_structure, None);
+        assert!(actor.open_structures.is_empty());
     }
 }

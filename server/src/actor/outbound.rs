@@ -346,15 +346,13 @@ impl Coalesced {
                 changed.push(id);
             }
         }
-        events.extend(
-            by_session
-                .into_iter()
-                .map(|(by, (changed, deleted))| Event::StructuresChanged {
-                    by,
-                    changed,
-                    deleted,
-                }),
-        );
+        events.extend(by_session.into_iter().map(|(by, (changed, deleted))| {
+            Event::StructuresChanged {
+                by,
+                changed,
+                deleted,
+            }
+        }));
         events.extend(
             self.workstations
                 .into_iter()
@@ -364,15 +362,20 @@ impl Coalesced {
                     change,
                 }),
         );
-        events.extend(self.nodes.into_iter().map(|(by, nodes)| Event::NodesChanged {
-            by,
-            nodes: nodes.into_iter().collect(),
-        }));
+        events.extend(
+            self.nodes
+                .into_iter()
+                .map(|(by, nodes)| Event::NodesChanged {
+                    by,
+                    nodes: nodes.into_iter().collect(),
+                }),
+        );
         events
     }
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used)]
 mod tests {
     use super::*;
     use phigs_protocol::{codec, Reply};
@@ -431,7 +434,13 @@ mod tests {
         let first = decode_all(&buf);
         assert_eq!(
             first,
-            vec![changed(1, 1), changed(1, 2), changed(1, 3), reply(7), reply(8)]
+            vec![
+                changed(1, 1),
+                changed(1, 2),
+                changed(1, 3),
+                reply(7),
+                reply(8)
+            ]
         );
         rx.written();
         assert!(rx.take(&mut buf).await);

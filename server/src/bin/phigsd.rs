@@ -203,9 +203,8 @@ async fn serve(server: Server, listen: Vec<ListenAddr>) -> anyhow::Result<()> {
                     std::fs::remove_file(path)
                         .with_context(|| format!("cannot remove stale socket {addr}"))?;
                 }
-                let listener = tokio::net::UnixListener::bind(path)
+                let listener = bind_private_socket(path)
                     .with_context(|| format!("cannot listen on {addr}"))?;
-                set_owner_only(path)?;
                 tracing::info!("listening on {addr}");
                 let server = server.clone();
                 tasks.spawn(async move { server.serve_unix(listener).await });
@@ -223,10 +222,32 @@ async fn serve(server: Server, listen: Vec<ListenAddr>) -> anyhow::Result<()> {
     }
 }
 
-fn set_owner_only(path: &std::path::Path) -> anyhow::Result<()> {
-    use std::os::unix::fs::PermissionsExt as _;
-    std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o600))
-        .with_context(|| format!("cannot set the mode of {}", path.display()))
+/// A Unix socket at `path` that only its owner may connect to. It is bound
+/// in a new directory only the owner may enter, made mode 0600 there and
+/// then moved into place, so that nobody can connect while its mode is still
+/// what the umask gave it.
+fn bind_private_socket(path: &std::path::Path) -> anyhow::Result<tokio::net::UnixListener> {
+    use std::os::unix::fs::{DirBuilderExt as _, PermissionsExt as _};
+    let parent = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent,
+        _ => std::path::Path::new("."),
+    };
+    let staging = parent.join(format!(".phigsd-{}", std::process::id()));
+    std::fs::DirBuilder::new()
+        .mode(0o700)
+        .create(&staging)
+        .with_context(|| format!("cannot create {}", staging.display()))?;
+    let bound = staging.join("socket");
+    let result = tokio::net::UnixListener::bind(&bound)
+        .map_err(anyhow::Error::from)
+        .and_then(|listener| {
+            std::fs::set_permissions(&bound, std::fs::Permissions::from_mode(0o600))?;
+            std::fs::rename(&bound, path)?;
+            Ok(listener)
+        });
+    let _ = std::fs::remove_file(&bound);
+    let _ = std::fs::remove_dir(&staging);
+    result
 }
 
 fn init_logging(format: LogFormat) {

@@ -6,8 +6,8 @@ use std::time::Duration;
 
 use phigs_client::protocol::handshake::{HandshakeReply, Hello, MAGIC};
 use phigs_client::protocol::{
-    frame, io as wire, Batch, ClientMessage, ErrorCode, Event, Operation, Reply,
-    ServerMessage, Topic, WorkstationType, PROTOCOL_VERSION,
+    frame, io as wire, Batch, ClientMessage, ErrorCode, Event, Operation, Reply, ServerMessage,
+    Topic, WorkstationType, PROTOCOL_VERSION,
 };
 use phigs_client::{Client, ClientError, ServerAddr};
 use phigs_server::render::BackendChoice;
@@ -236,7 +236,10 @@ async fn a_client_killed_mid_batch_loses_nothing_complete_and_lets_go_of_its_str
     let mut other = daemon.client(&daemon.tcp).await;
     let deadline = tokio::time::Instant::now() + Duration::from_secs(10);
     loop {
-        other.send(Operation::OpenStructure { id: 5 }).await.unwrap();
+        other
+            .send(Operation::OpenStructure { id: 5 })
+            .await
+            .unwrap();
         let answers = other.sync().await.unwrap();
         if answers.is_empty() {
             break;
@@ -245,7 +248,10 @@ async fn a_client_killed_mid_batch_loses_nothing_complete_and_lets_go_of_its_str
             answers[0].outcome.as_ref().unwrap_err().code,
             ErrorCode::STRUCTURE_OPEN_ELSEWHERE
         );
-        assert!(tokio::time::Instant::now() < deadline, "structure 5 stays open");
+        assert!(
+            tokio::time::Instant::now() < deadline,
+            "structure 5 stays open"
+        );
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
     other.send(Operation::CloseStructure).await.unwrap();
@@ -268,7 +274,10 @@ async fn a_held_structure_is_refused_naming_its_holder() {
         .await
         .unwrap();
     holder.sync().await.unwrap();
-    other.send(Operation::OpenStructure { id: 7 }).await.unwrap();
+    other
+        .send(Operation::OpenStructure { id: 7 })
+        .await
+        .unwrap();
     let answers = other.sync().await.unwrap();
     let error = answers[0].outcome.as_ref().unwrap_err();
     assert_eq!(error.code, ErrorCode::STRUCTURE_OPEN_ELSEWHERE);
@@ -349,7 +358,10 @@ async fn a_failing_atomic_batch_changes_nothing_and_nobody_hears_of_it() {
         ]
     );
     assert_eq!(store_view(&mut editor).await, before);
-    let open = editor.request(Operation::InquireOpenStructure).await.unwrap();
+    let open = editor
+        .request(Operation::InquireOpenStructure)
+        .await
+        .unwrap();
     assert_eq!(open, Reply::OpenStructure { id: None });
     let posted = editor
         .request(Operation::InquirePostedStructures { workstation: 1 })
@@ -406,10 +418,7 @@ async fn an_atomic_batch_may_not_hold_what_cannot_be_undone() {
     let daemon = Daemon::start(BackendChoice::Cpu);
     let mut editor = daemon.client(&daemon.unix).await;
     let result = editor
-        .atomic([
-            Operation::OpenStructure { id: 1 },
-            Operation::AdminSnapshot,
-        ])
+        .atomic([Operation::OpenStructure { id: 1 }, Operation::AdminSnapshot])
         .await;
     let Err(ClientError::Phigs(error)) = result else {
         panic!("refused: {result:?}");
