@@ -1560,8 +1560,9 @@ fn an_atomic_batch_is_one_frame_and_returns_its_answers() {
     let mut everything = vec![Operation::Label { label: 9 }];
     everything.extend(batch_ops);
     assert_eq!(peer.sent(&mut phigs), everything);
-    // Numbering goes on after the batch and its sync (seq 6).
-    assert_eq!(phigs.send(Operation::Label { label: 1 }).unwrap(), 7);
+    // Numbering goes on after the batch, its sync (seq 6) and that of
+    // `sent` (7).
+    assert_eq!(phigs.send(Operation::Label { label: 1 }).unwrap(), 8);
 }
 
 #[test]
