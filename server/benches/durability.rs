@@ -100,8 +100,12 @@ fn journal_overhead(c: &mut Criterion) {
 /// `dir`, one batch per structure.
 fn build_store(dir: &Path) {
     let mut actor = actor();
+    let journal_only = StateConfig {
+        snapshot_every: u64::MAX,
+        ..config(dir, FsyncMode::Never)
+    };
     actor
-        .recover(config(dir, FsyncMode::Never))
+        .recover(journal_only)
         .unwrap_or_else(|error| panic!("an empty state directory: {error}"));
     for id in 1..=STRUCTURES {
         let mut ops = Vec::with_capacity(ELEMENTS_PER_STRUCTURE as usize + 2);
@@ -117,7 +121,7 @@ fn recovery(c: &mut Criterion) {
     group.sample_size(10);
     group.measurement_time(Duration::from_secs(20));
 
-    // A journal of the million edits: snapshot_every is more than it holds.
+    // A journal of the million edits, with no snapshot on the way.
     let journal_dir = tempfile::tempdir().unwrap_or_else(|error| panic!("a directory: {error}"));
     build_store(journal_dir.path());
     let journal = fs::read(journal_dir.path().join(JOURNAL_FILE))

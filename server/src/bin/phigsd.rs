@@ -56,7 +56,12 @@ struct StateArgs {
     /// When the journal is fsynced: always (before every reply, so a
     /// completed sync is never lost), batch (after each batch) or never
     /// (left to the OS).
-    #[arg(long, default_value = "batch", value_name = "MODE", requires = "state_dir")]
+    #[arg(
+        long,
+        default_value = "batch",
+        value_name = "MODE",
+        requires = "state_dir"
+    )]
     fsync: FsyncMode,
     /// Journal records after which a snapshot is written and the journal
     /// started afresh.
