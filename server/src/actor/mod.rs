@@ -209,7 +209,10 @@ impl Actor {
                 } else {
                     self.journal_discard();
                 }
-                if let Some(outbound) = self.sessions.get(&session).and_then(|s| s.outbound.as_ref())
+                if let Some(outbound) = self
+                    .sessions
+                    .get(&session)
+                    .and_then(|s| s.outbound.as_ref())
                 {
                     outbound.batch_done();
                 }

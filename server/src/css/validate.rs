@@ -248,7 +248,9 @@ fn cell_array(
     if cells > max_cells as u64 {
         return Err((
             ErrorCode::LIMIT_EXCEEDED,
-            format!("{cells} cells is more than the {max_cells} allowed (max_points_per_primitive)"),
+            format!(
+                "{cells} cells is more than the {max_cells} allowed (max_points_per_primitive)"
+            ),
         ));
     }
     if colours.len() as u64 != cells {
