@@ -7,6 +7,8 @@
 //! - [`BlockingClient`]: the same with a PHIGS-style blocking API,
 //!   `open_structure(1)`, `polyline3(&points)`, `post_structure(1, 1, 0.5)`.
 //! - [`script`]: running JSON scripts of operations, as `phigs run` does.
+//! - [`bif`]: the reader of BIF files, the GPC Picture Level Benchmark's
+//!   verb and geometry files, to typed entities.
 //! - [`bench`]: the load generator of `phigs bench` (many editing,
 //!   fetching and subscribed sessions at once).
 //! - [`inspect`]: what `phigs inspect` shows of a running server.
@@ -36,6 +38,7 @@ macro_rules! pick {
 
 mod addr;
 pub mod bench;
+pub mod bif;
 mod blocking;
 mod client;
 mod error;
