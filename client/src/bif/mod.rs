@@ -1,8 +1,8 @@
 //! The reader of BIF (Benchmark Interface Format 1.1), the language of the
 //! GPC Picture Level Benchmark: verb files (`*.vrb`, `tests/*.vNN`) and the
 //! geometry files they read (`*.bif`, `*.geo`, `tests/*.dNN`), to the typed
-//! entities of [`ast`]. Translating them to Phigs operations and running the
-//! test loops is not done here.
+//! entities of [`ast`]; [`translate`] turns structures into the Phigs
+//! operations that build them. Running the test loops is not done here.
 //!
 //! The contract:
 //!
@@ -35,6 +35,7 @@ pub mod ast;
 pub mod error;
 pub mod lexer;
 pub mod parser;
+pub mod translate;
 
 use std::path::{Path, PathBuf};
 
