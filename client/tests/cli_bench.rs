@@ -4,72 +4,16 @@
 //! other and with the run asked for, and the bench leaves nothing behind.
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
-use phigs_client::{BlockingClient, ClientOptions, ServerAddr};
-use phigs_server::render::BackendChoice;
-use phigs_server::{Server, ServerConfig};
 use serde_json::Value;
-use tokio::runtime::Runtime;
 
-/// A server on a Unix socket in the temporary directory, running on its
-/// own runtime until the runtime is dropped.
-struct TestServer {
-    _runtime: Runtime,
-    addr: String,
-    socket: PathBuf,
-}
+mod support;
+use support::{phigs, TestServer};
 
-impl TestServer {
-    fn start(name: &str) -> Self {
-        let runtime = tokio::runtime::Builder::new_multi_thread()
-            .worker_threads(2)
-            .enable_all()
-            .build()
-            .unwrap();
-        let socket = std::env::temp_dir().join(format!(
-            "phigs-cli-bench-{}-{name}.sock",
-            std::process::id()
-        ));
-        let _ = std::fs::remove_file(&socket);
-        runtime.block_on(async {
-            let server = Server::start(ServerConfig {
-                backend: BackendChoice::Cpu,
-                ..ServerConfig::default()
-            })
-            .unwrap();
-            let listener = tokio::net::UnixListener::bind(&socket).unwrap();
-            tokio::spawn(async move { server.serve_unix(listener).await });
-        });
-        Self {
-            _runtime: runtime,
-            addr: format!("unix:{}", socket.display()),
-            socket,
-        }
-    }
-
-    fn bench(&self, args: &[&str]) -> Output {
-        phigs(&[&["--server", &self.addr, "bench"], args].concat())
-    }
-
-    fn client(&self) -> BlockingClient {
-        let addr: ServerAddr = self.addr.parse().unwrap();
-        BlockingClient::connect(&addr, ClientOptions::default()).unwrap()
-    }
-}
-
-impl Drop for TestServer {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.socket);
-    }
-}
-
-fn phigs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_phigs"))
-        .args(args)
-        .output()
-        .unwrap()
+/// Runs `phigs --server ADDR bench ARGS...`.
+fn bench(server: &TestServer, args: &[&str]) -> Output {
+    server.phigs(&[&["bench"], args].concat())
 }
 
 fn report(output: &Output) -> Value {
@@ -103,16 +47,19 @@ fn assert_ordered(report: &Value, field: &str) {
 
 #[test]
 fn two_editing_sessions_report_consistent_figures_and_leave_nothing() {
-    let server = TestServer::start("editors");
-    let output = server.bench(&[
-        "--sessions",
-        "2",
-        "--duration",
-        "1",
-        "--sync-every",
-        "16",
-        "--json",
-    ]);
+    let server = TestServer::unix("editors");
+    let output = bench(
+        &server,
+        &[
+            "--sessions",
+            "2",
+            "--duration",
+            "1",
+            "--sync-every",
+            "16",
+            "--json",
+        ],
+    );
     let report = report(&output);
     assert_eq!(report["editors"], 2);
     assert_eq!(report["errors"], 0, "{report}");
@@ -137,18 +84,21 @@ fn two_editing_sessions_report_consistent_figures_and_leave_nothing() {
 
 #[test]
 fn fetching_sessions_fetch_pictures_of_the_edits() {
-    let server = TestServer::start("fetchers");
-    let output = server.bench(&[
-        "--sessions",
-        "1",
-        "--fetchers",
-        "1",
-        "--picture-size",
-        "64",
-        "--duration",
-        "1",
-        "--json",
-    ]);
+    let server = TestServer::unix("fetchers");
+    let output = bench(
+        &server,
+        &[
+            "--sessions",
+            "1",
+            "--fetchers",
+            "1",
+            "--picture-size",
+            "64",
+            "--duration",
+            "1",
+            "--json",
+        ],
+    );
     let report = report(&output);
     assert_eq!(report["errors"], 0, "{report}");
     assert!(number(&report, "edits") > 0.0, "{report}");
@@ -160,16 +110,19 @@ fn fetching_sessions_fetch_pictures_of_the_edits() {
 
 #[test]
 fn subscribed_sessions_receive_the_editors_changes() {
-    let server = TestServer::start("subscribers");
-    let output = server.bench(&[
-        "--sessions",
-        "2",
-        "--subscribers",
-        "2",
-        "--duration",
-        "1",
-        "--json",
-    ]);
+    let server = TestServer::unix("subscribers");
+    let output = bench(
+        &server,
+        &[
+            "--sessions",
+            "2",
+            "--subscribers",
+            "2",
+            "--duration",
+            "1",
+            "--json",
+        ],
+    );
     let report = report(&output);
     assert_eq!(report["errors"], 0, "{report}");
     let (syncs, events) = (number(&report, "syncs"), number(&report, "events"));

@@ -5,87 +5,49 @@
 //! structure's elements as the element inquiries give them.
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
-use std::process::{Command, Output};
+use std::process::Output;
 
 use phigs_client::protocol::{NodeKindSpec, Transform3};
-use phigs_client::{BlockingClient, ClientOptions, ServerAddr};
-use phigs_server::render::BackendChoice;
-use phigs_server::{Server, ServerConfig};
-use tokio::runtime::Runtime;
+use phigs_client::BlockingClient;
 
-struct TestServer {
-    _runtime: Runtime,
-    addr: String,
+mod support;
+use support::TestServer;
+
+/// Runs `phigs --server ADDR inspect ARGS...`.
+fn inspect(server: &TestServer, args: &[&str]) -> Output {
+    server.phigs(&[&["inspect"], args].concat())
 }
 
-impl TestServer {
-    fn start() -> Self {
-        let runtime = tokio::runtime::Builder::new_multi_thread()
-            .worker_threads(2)
-            .enable_all()
-            .build()
-            .unwrap();
-        let port = runtime.block_on(async {
-            let server = Server::start(ServerConfig {
-                backend: BackendChoice::Cpu,
-                ..ServerConfig::default()
-            })
-            .unwrap();
-            let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-            let port = listener.local_addr().unwrap().port();
-            tokio::spawn(async move { server.serve_tcp(listener).await });
-            port
-        });
-        Self {
-            _runtime: runtime,
-            addr: format!("tcp:127.0.0.1:{port}"),
-        }
-    }
-
-    fn inspect(&self, args: &[&str]) -> Output {
-        Command::new(env!("CARGO_BIN_EXE_phigs"))
-            .args(["--server", &self.addr, "inspect"])
-            .args(args)
-            .output()
-            .unwrap()
-    }
-
-    /// A client named `modeller` that built a small scene and still holds
-    /// structure 2 open: structure 1 with three elements posted to
-    /// offscreen workstation 5, an empty structure 2, and nodes 1 (a
-    /// rotational joint "hip" under WORLD) and 2 (a figure of structure 1
-    /// under it).
-    fn modeller(&self) -> BlockingClient {
-        let addr: ServerAddr = self.addr.parse().unwrap();
-        let options = ClientOptions {
-            client_name: "modeller".to_owned(),
-            ..ClientOptions::default()
-        };
-        let mut client = BlockingClient::connect(&addr, options).unwrap();
-        client.open_workstation(5, 64, 64).unwrap();
-        client.open_structure(1).unwrap();
-        client.set_polyline_colour_index(2).unwrap();
-        client
-            .polyline3(&[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]])
-            .unwrap();
-        client.label(7).unwrap();
-        client.close_structure().unwrap();
-        client.post_structure(5, 1, 0.25).unwrap();
-        let joint = NodeKindSpec::Joint {
-            translational: false,
-            limits: [-1.0, 1.0],
-        };
-        client
-            .node_create(1, 0, "hip", joint, Transform3::IDENTITY)
-            .unwrap();
-        let figure = NodeKindSpec::Figure { structure: 1 };
-        client
-            .node_create(2, 1, "", figure, Transform3::IDENTITY)
-            .unwrap();
-        client.open_structure(2).unwrap();
-        assert_eq!(client.sync().unwrap(), []);
-        client
-    }
+/// A client named `modeller` that built a small scene and still holds
+/// structure 2 open: structure 1 with three elements posted to
+/// offscreen workstation 5, an empty structure 2, and nodes 1 (a
+/// rotational joint "hip" under WORLD) and 2 (a figure of structure 1
+/// under it).
+fn modeller(server: &TestServer) -> BlockingClient {
+    let mut client = server.client_named("modeller");
+    client.open_workstation(5, 64, 64).unwrap();
+    client.open_structure(1).unwrap();
+    client.set_polyline_colour_index(2).unwrap();
+    client
+        .polyline3(&[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]])
+        .unwrap();
+    client.label(7).unwrap();
+    client.close_structure().unwrap();
+    client.post_structure(5, 1, 0.25).unwrap();
+    let joint = NodeKindSpec::Joint {
+        translational: false,
+        limits: [-1.0, 1.0],
+    };
+    client
+        .node_create(1, 0, "hip", joint, Transform3::IDENTITY)
+        .unwrap();
+    let figure = NodeKindSpec::Figure { structure: 1 };
+    client
+        .node_create(2, 1, "", figure, Transform3::IDENTITY)
+        .unwrap();
+    client.open_structure(2).unwrap();
+    assert_eq!(client.sync().unwrap(), []);
+    client
 }
 
 fn stdout(output: &Output) -> String {
@@ -110,9 +72,9 @@ fn section(text: &str, heading: &str) -> Vec<Vec<String>> {
 
 #[test]
 fn the_overview_lists_what_a_client_created() {
-    let server = TestServer::start();
-    let _modeller = server.modeller();
-    let text = stdout(&server.inspect(&[]));
+    let server = TestServer::tcp();
+    let _modeller = modeller(&server);
+    let text = stdout(&inspect(&server, &[]));
 
     assert!(text.contains("\nstructures: 2\n"), "{text}");
     let structures = section(&text, "structures:");
@@ -159,9 +121,9 @@ fn the_overview_lists_what_a_client_created() {
 
 #[test]
 fn a_structure_prints_its_elements_as_the_inquiries_give_them() {
-    let server = TestServer::start();
-    let _modeller = server.modeller();
-    let text = stdout(&server.inspect(&["structure", "1"]));
+    let server = TestServer::tcp();
+    let _modeller = modeller(&server);
+    let text = stdout(&inspect(&server, &["structure", "1"]));
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "structure 1: 3 elements");
     let words = |line: &str| -> Vec<String> {
@@ -179,14 +141,14 @@ fn a_structure_prints_its_elements_as_the_inquiries_give_them() {
     assert!(lines[4].ends_with(r#"{"label":{"label":7}}"#), "{text}");
     assert_eq!(lines.len(), 5);
 
-    let empty = stdout(&server.inspect(&["structure", "2"]));
+    let empty = stdout(&inspect(&server, &["structure", "2"]));
     assert_eq!(empty, "structure 2: 0 elements\n");
 }
 
 #[test]
 fn a_missing_structure_is_refused_with_error_201() {
-    let server = TestServer::start();
-    let output = server.inspect(&["structure", "99"]);
+    let server = TestServer::tcp();
+    let output = inspect(&server, &["structure", "99"]);
     assert_eq!(output.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("201"), "{stderr}");

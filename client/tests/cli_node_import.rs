@@ -6,15 +6,15 @@
 //! the server's hierarchy as it was.
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
-use std::process::{Command, Output};
+use std::process::Output;
 
 use phigs_client::protocol::{ErrorCode, NodeKindSpec, Transform3};
 use phigs_client::urdf_import::{self, UrdfImport};
-use phigs_client::{BlockingClient, ClientError, ClientOptions, ServerAddr};
-use phigs_server::render::BackendChoice;
-use phigs_server::{Server, ServerConfig};
+use phigs_client::ClientError;
 use serde_json::Value;
-use tokio::runtime::Runtime;
+
+mod support;
+use support::TestServer;
 
 fn data_path(file: &str) -> String {
     format!(
@@ -25,50 +25,9 @@ fn data_path(file: &str) -> String {
 
 const IIWA: &str = "urdf/kuka_iiwa.urdf";
 
-/// A server on an ephemeral loopback port, running on its own runtime
-/// until the runtime is dropped.
-struct TestServer {
-    _runtime: Runtime,
-    addr: String,
-}
-
-impl TestServer {
-    fn start() -> Self {
-        let runtime = tokio::runtime::Builder::new_multi_thread()
-            .worker_threads(2)
-            .enable_all()
-            .build()
-            .unwrap();
-        let port = runtime.block_on(async {
-            let server = Server::start(ServerConfig {
-                backend: BackendChoice::Cpu,
-                ..ServerConfig::default()
-            })
-            .unwrap();
-            let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-            let port = listener.local_addr().unwrap().port();
-            tokio::spawn(async move { server.serve_tcp(listener).await });
-            port
-        });
-        Self {
-            _runtime: runtime,
-            addr: format!("tcp:127.0.0.1:{port}"),
-        }
-    }
-
-    /// Runs `phigs --server ADDR node import-urdf FILE ARGS...`.
-    fn import(&self, file: &str, args: &[&str]) -> Output {
-        Command::new(env!("CARGO_BIN_EXE_phigs"))
-            .args(["--server", &self.addr, "node", "import-urdf", file])
-            .args(args)
-            .output()
-            .unwrap()
-    }
-
-    fn client(&self) -> BlockingClient {
-        let addr: ServerAddr = self.addr.parse().unwrap();
-        BlockingClient::connect(&addr, ClientOptions::default()).unwrap()
-    }
+/// Runs `phigs --server ADDR node import-urdf FILE ARGS...`.
+fn import(server: &TestServer, file: &str, args: &[&str]) -> Output {
+    server.phigs(&[&["node", "import-urdf", file], args].concat())
 }
 
 fn reference() -> Value {
@@ -115,8 +74,8 @@ fn stderr(output: &Output) -> String {
 
 #[test]
 fn imported_iiwa_links_are_where_the_reference_puts_them() {
-    let server = TestServer::start();
-    let output = server.import(&data_path(IIWA), &["--first-id", "100"]);
+    let server = TestServer::tcp();
+    let output = import(&server, &data_path(IIWA), &["--first-id", "100"]);
     assert!(output.status.success(), "{}", stderr(&output));
     let plan = iiwa_plan(0, 100);
     let expected: Vec<(i32, i32, String)> = plan
@@ -195,7 +154,7 @@ fn imported_iiwa_links_are_where_the_reference_puts_them() {
 
 #[test]
 fn imports_that_cannot_be_done_are_refused_and_change_nothing() {
-    let server = TestServer::start();
+    let server = TestServer::tcp();
     let iiwa = data_path(IIWA);
     let mut phigs = server.client();
     phigs
@@ -210,7 +169,7 @@ fn imports_that_cannot_be_done_are_refused_and_change_nothing() {
     assert_eq!(phigs.sync().unwrap(), vec![]);
 
     // Identifiers 47 to 54 include node 50's.
-    let output = server.import(&iiwa, &["--first-id", "47"]);
+    let output = import(&server, &iiwa, &["--first-id", "47"]);
     assert_eq!(output.status.code(), Some(2));
     assert!(output.stdout.is_empty());
     assert!(
@@ -223,7 +182,7 @@ fn imports_that_cannot_be_done_are_refused_and_change_nothing() {
     // Free identifiers, but node 50 has the name of the fourth node: the
     // server creates 200 to 202, refuses 203 (and so its sons), and the
     // three created are deleted again.
-    let output = server.import(&iiwa, &["--first-id", "200"]);
+    let output = import(&server, &iiwa, &["--first-id", "200"]);
     assert_eq!(output.status.code(), Some(2));
     assert!(
         stderr(&output).contains("the server refused node 203 (\"lbr_iiwa_joint_3\")"),
@@ -232,7 +191,7 @@ fn imports_that_cannot_be_done_are_refused_and_change_nothing() {
     );
     assert!(stderr(&output).contains("nothing was imported"));
 
-    let output = server.import(&iiwa, &["--father", "999", "--first-id", "300"]);
+    let output = import(&server, &iiwa, &["--father", "999", "--first-id", "300"]);
     assert_eq!(output.status.code(), Some(2));
     assert!(
         stderr(&output).contains("cannot import under node 999"),
@@ -240,7 +199,7 @@ fn imports_that_cannot_be_done_are_refused_and_change_nothing() {
         stderr(&output)
     );
 
-    let output = server.import(&data_path("urdf/missing.urdf"), &[]);
+    let output = import(&server, &data_path("urdf/missing.urdf"), &[]);
     assert_eq!(output.status.code(), Some(2));
     assert!(
         stderr(&output).contains("cannot read"),
@@ -248,7 +207,7 @@ fn imports_that_cannot_be_done_are_refused_and_change_nothing() {
         stderr(&output)
     );
 
-    let output = server.import(&data_path("README.md"), &[]);
+    let output = import(&server, &data_path("README.md"), &[]);
     assert_eq!(output.status.code(), Some(2));
     assert!(
         stderr(&output).contains("URDF is not well-formed XML"),
@@ -271,8 +230,7 @@ fn imports_that_cannot_be_done_are_refused_and_change_nothing() {
     // With the name free again, the same import goes through.
     phigs.node_delete(50).unwrap();
     assert_eq!(phigs.sync().unwrap(), vec![]);
-    assert!(server
-        .import(&iiwa, &["--first-id", "200"])
+    assert!(import(&server, &iiwa, &["--first-id", "200"])
         .status
         .success());
     let last = phigs.inquire_node(207).unwrap();

@@ -27,7 +27,7 @@ use super::apply::{bad_argument, Failure, Outcome};
 use super::node_ops::Nodes;
 use super::{Actor, SessionId};
 use crate::hierarchy::keyframes::{
-    FreeTrack, FreeTransform, Key, KeyframeError, Player, Sample, ScalarTrack, Tcb, Track,
+    self, FreeTrack, FreeTransform, Key, KeyframeError, Player, Sample, ScalarTrack, Tcb, Track,
 };
 use crate::hierarchy::{Dit, NodeId, NodeKind};
 
@@ -116,13 +116,7 @@ impl Playback {
 
     /// The earliest and latest key time of every track.
     pub(super) fn range(&self) -> Option<(f64, f64)> {
-        self.tracks.values().fold(None, |range, track| {
-            let times = track.times();
-            let (first, last) = (times[0], times[times.len() - 1]);
-            Some(range.map_or((first, last), |(start, end): (f64, f64)| {
-                (start.min(first), end.max(last))
-            }))
-        })
+        keyframes::time_range(self.tracks.values())
     }
 
     /// The loop the player wraps over: the range, when looping over one

@@ -542,6 +542,19 @@ impl Track {
     }
 }
 
+/// The earliest first key and the latest last key of `tracks`, or `None`
+/// without tracks.
+pub fn time_range<'a>(tracks: impl IntoIterator<Item = &'a Track>) -> Option<(f64, f64)> {
+    tracks.into_iter().fold(None, |range, track| {
+        // Every track has at least one key (its constructors refuse none).
+        let times = track.times();
+        let (first, last) = (times[0], times[times.len() - 1]);
+        Some(range.map_or((first, last), |(start, end): (f64, f64)| {
+            (start.min(first), end.max(last))
+        }))
+    })
+}
+
 /// Many tracks, each driving a target (for instance a node id).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Animation<Target> {
@@ -573,13 +586,7 @@ impl<Target: Copy> Animation<Target> {
     /// The earliest first key and the latest last key of all the tracks,
     /// or `None` without tracks.
     pub fn time_range(&self) -> Option<(f64, f64)> {
-        self.tracks.iter().fold(None, |range, (_, track)| {
-            let times = track.times();
-            let (first, last) = (times[0], times[times.len() - 1]);
-            Some(range.map_or((first, last), |(start, end): (f64, f64)| {
-                (start.min(first), end.max(last))
-            }))
-        })
+        time_range(self.tracks.iter().map(|(_, track)| track))
     }
 
     /// Every track's value at time `t`, with its target, in the order added.
