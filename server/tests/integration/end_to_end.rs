@@ -3,7 +3,7 @@
 use phigs_client::protocol::{ImageFormat, StructureStatus};
 use phigs_client::{script, ServerAddr};
 
-use crate::support::{backends, rgb_at, Daemon};
+use crate::support::{assert_probes, backends, Daemon, Probe};
 
 const ROBOT: &str = include_str!("../../../client/examples/robot.json");
 
@@ -15,7 +15,7 @@ const BLACK: [u8; 3] = [0, 0, 0];
 
 /// Probes of the robot on its 128x128 workstation; device pixel of world
 /// (x, y) is (x * 128, (1 - y) * 128).
-const ROBOT_PROBES: &[(u32, u32, [u8; 3], &str)] = &[
+const ROBOT_PROBES: &[Probe] = &[
     // Body [0.4, 0.6] x [0.3, 0.7]: world (0.5, 0.5) is pixel (64, 64).
     (64, 64, BLUE, "body"),
     // Head [0.45, 0.55] x [0.72, 0.8]: world (0.5, 0.76) is pixel (64, 30).
@@ -47,13 +47,7 @@ async fn render_robot(daemon: &Daemon, addr: &ServerAddr) {
     );
     let image = client.fetch_image(1, ImageFormat::Rgba8).await.unwrap();
     assert_eq!((image.width, image.height), (128, 128));
-    for &(x, y, expected, what) in ROBOT_PROBES {
-        assert_eq!(
-            rgb_at(&image, x, y),
-            expected,
-            "{what} at ({x}, {y}) over {addr}"
-        );
-    }
+    assert_probes(&image, ROBOT_PROBES, 0, addr);
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

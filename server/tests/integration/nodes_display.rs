@@ -17,7 +17,7 @@ use phigs_client::protocol::{
 use phigs_client::Client;
 use phigs_server::render::BackendChoice;
 
-use crate::support::{backends, rgb_at, Daemon};
+use crate::support::{assert_probes, backends, Daemon, Probe};
 use crate::workstation_common::{ask, expect_errors, failures, open};
 
 const RED: [u8; 3] = [255, 0, 0];
@@ -31,15 +31,10 @@ const ORANGE: [u8; 3] = [255, 128, 0];
 const JOINT: i32 = 1;
 const FIGURE: i32 = 2;
 
-fn fetch_probe(image: &Image, probes: &[(u32, u32, [u8; 3], &str)], backend: BackendChoice) {
-    for &(x, y, expected, what) in probes {
-        let got = rgb_at(image, x, y);
-        let close = got.iter().zip(expected).all(|(&g, e)| g.abs_diff(e) <= 1);
-        assert!(
-            close,
-            "{what} at ({x}, {y}) on {backend}: {got:?}, not {expected:?}"
-        );
-    }
+/// The probes within one step: the transient colour's 127.5 rounds
+/// either way.
+fn fetch_probe(image: &Image, probes: &[Probe], backend: BackendChoice) {
+    assert_probes(image, probes, 1, backend);
 }
 
 async fn picture(client: &mut Client) -> Image {

@@ -105,6 +105,26 @@ impl Drop for Daemon {
     }
 }
 
+/// A pixel expectation: column, row, colour and what the pixel shows.
+pub type Probe<'a> = (u32, u32, [u8; 3], &'a str);
+
+/// Asserts that each probe's pixel is within `tolerance` steps of its
+/// colour in every channel; `on` names the run (a backend, an address) in
+/// the failure message.
+pub fn assert_probes(image: &Image, probes: &[Probe], tolerance: u8, on: impl std::fmt::Display) {
+    for &(x, y, expected, what) in probes {
+        let got = rgb_at(image, x, y);
+        let close = got
+            .iter()
+            .zip(expected)
+            .all(|(&g, e)| g.abs_diff(e) <= tolerance);
+        assert!(
+            close,
+            "{what} at ({x}, {y}) on {on}: {got:?}, not {expected:?}"
+        );
+    }
+}
+
 /// The pixel at (x, y) of an RGBA8 image, as RGB.
 pub fn rgb_at(image: &Image, x: u32, y: u32) -> [u8; 3] {
     assert_eq!(image.format, ImageFormat::Rgba8);

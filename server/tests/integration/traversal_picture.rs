@@ -13,7 +13,7 @@ use phigs_client::protocol::{
 };
 use phigs_server::render::BackendChoice;
 
-use crate::support::{backends, rgb_at, Daemon};
+use crate::support::{assert_probes, backends, Daemon, Probe};
 use crate::workstation_common::{failures, open};
 
 const RED: [u8; 3] = [255, 0, 0];
@@ -52,14 +52,8 @@ async fn network_picture(
     client.fetch_image(1, ImageFormat::Rgba8).await.unwrap()
 }
 
-fn probe(image: &Image, probes: &[(u32, u32, [u8; 3], &str)], backend: BackendChoice) {
-    for &(x, y, expected, what) in probes {
-        assert_eq!(
-            rgb_at(image, x, y),
-            expected,
-            "{what} at ({x}, {y}) on {backend}"
-        );
-    }
+fn probe(image: &Image, probes: &[Probe], backend: BackendChoice) {
+    assert_probes(image, probes, 0, backend);
 }
 
 fn square(low: f32, high: f32) -> Operation {
