@@ -1,5 +1,7 @@
 //! Conformance cases on disk: `cases/<name>/case.json`, `probes.json`, and
-//! optionally `expected.json`, `reference.png` and `trace.txt`.
+//! optionally `expected.json`, `reference.png` and `trace.txt`; or
+//! `cases/<name>/plb.json`, a GPC grid whose variants are checks of their
+//! own (see [`crate::plb`]). A directory may hold both kinds.
 
 use std::collections::BTreeSet;
 use std::fs;
@@ -12,14 +14,50 @@ use serde::Deserialize;
 
 use crate::expected::Expected;
 use crate::picture::Picture;
+use crate::plb::{self, Variant};
 
-/// One case directory, loaded as far as it could be.
+/// One check's worth of a case directory, loaded as far as it could be.
 pub(crate) struct Case {
-    /// The directory's name.
+    /// The directory's name, or `<directory>/<verb file>` for a variant of
+    /// a grid.
     pub name: String,
-    /// What the directory holds, or why it could not be read: a case that
-    /// does not load fails on every backend.
-    pub contents: anyhow::Result<Contents>,
+    /// What is checked, or why it could not be read: a case that does not
+    /// load fails on every backend.
+    pub contents: anyhow::Result<Kind>,
+}
+
+/// What one case checks.
+pub(crate) enum Kind {
+    /// A script with its expectations (`case.json`, `probes.json`, ...).
+    Script(Contents),
+    /// One verb file of a GPC grid (`plb.json`).
+    Plb(Variant),
+}
+
+impl Kind {
+    /// What the case checks, for the report.
+    pub fn description(&self) -> String {
+        match self {
+            Self::Script(contents) => contents.expectations.description.clone(),
+            Self::Plb(variant) => variant.description(),
+        }
+    }
+
+    /// The reviewed picture, if the case has one.
+    pub fn reference(&self) -> Option<&Picture> {
+        match self {
+            Self::Script(contents) => contents.reference.as_ref(),
+            Self::Plb(_) => None,
+        }
+    }
+
+    /// The painted `expected.json`, if the case has one.
+    pub fn expected(&self) -> Option<&Expected> {
+        match self {
+            Self::Script(contents) => contents.expected.as_ref(),
+            Self::Plb(_) => None,
+        }
+    }
 }
 
 /// A case that loaded.
@@ -69,7 +107,7 @@ pub(crate) struct Fetch {
 }
 
 /// One pixel whose colour the case predicts.
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct Probe {
     /// Column, from the left.
@@ -96,8 +134,16 @@ pub(crate) struct ExpectedError {
 }
 
 /// The cases under `dir` whose names contain `filter`, sorted by name.
-/// Plain files beside the case directories are ignored.
-pub(crate) fn load_all(dir: &Path, filter: Option<&str>) -> anyhow::Result<Vec<Case>> {
+/// A directory with a `plb.json` gives one case per variant, named
+/// `<directory>/<verb file>` (verb files under `tests_dir`), or one failing
+/// case `<directory>/plb.json` when that file does not load, and a script
+/// case too when it also holds a `case.json`. Plain files beside the case
+/// directories are ignored.
+pub(crate) fn load_all(
+    dir: &Path,
+    tests_dir: &Path,
+    filter: Option<&str>,
+) -> anyhow::Result<Vec<Case>> {
     let entries =
         fs::read_dir(dir).with_context(|| format!("cannot list the cases in {}", dir.display()))?;
     let mut cases = Vec::new();
@@ -108,11 +154,25 @@ pub(crate) fn load_all(dir: &Path, filter: Option<&str>) -> anyhow::Result<Vec<C
             continue;
         }
         let name = entry.file_name().to_string_lossy().into_owned();
-        if filter.is_some_and(|f| !name.contains(f)) {
-            continue;
+        let matches = filter.is_none_or(|f| name.contains(f));
+        let is_grid = path.join("plb.json").exists();
+        if is_grid {
+            match plb::load(&path, &name, tests_dir, filter) {
+                Ok(variants) => cases.extend(variants.into_iter().map(|(name, variant)| Case {
+                    name,
+                    contents: Ok(Kind::Plb(variant)),
+                })),
+                Err(error) if matches => cases.push(Case {
+                    name: format!("{name}/plb.json"),
+                    contents: Err(error),
+                }),
+                Err(_) => {}
+            }
         }
-        let contents = load(&path);
-        cases.push(Case { name, contents });
+        if matches && (!is_grid || path.join("case.json").exists()) {
+            let contents = load(&path).map(Kind::Script);
+            cases.push(Case { name, contents });
+        }
     }
     cases.sort_by(|a, b| a.name.cmp(&b.name));
     Ok(cases)
@@ -286,6 +346,60 @@ mod tests {
         fs::write(dir.join("trace.txt"), "a\r\nb\rc\n").unwrap();
         let contents = load(&dir).unwrap();
         assert_eq!(contents.trace.as_deref(), Some("a\nb\nc\n"));
+    }
+
+    #[test]
+    fn a_grid_gives_a_case_per_variant_beside_its_script_case() {
+        let root = std::env::temp_dir()
+            .join(format!("phigs-conformance-{}", std::process::id()))
+            .join("grids");
+        let _ = fs::remove_dir_all(&root);
+        let (cases, tests) = (root.join("cases"), root.join("tests"));
+        fs::create_dir_all(&tests).unwrap();
+        fs::write(tests.join("g.v01"), "").unwrap();
+        fs::write(tests.join("g.v02"), "").unwrap();
+        let plb_json = r#"{"description": "d", "probe_sets": {"p": [
+            {"x": 0, "y": 0, "rgb": [0, 0, 0], "why": "w"}]}, "variants": [
+            {"verb": "g.v01", "title": "one", "probes": "p"},
+            {"verb": "g.v02", "title": "two", "probes": "p"}]}"#;
+        for (dir, script) in [("both", true), ("grid", false), ("broken", false)] {
+            fs::create_dir_all(cases.join(dir)).unwrap();
+            let text = if dir == "broken" { "{}" } else { plb_json };
+            fs::write(cases.join(dir).join("plb.json"), text).unwrap();
+            if script {
+                fs::write(cases.join(dir).join("case.json"), SCRIPT).unwrap();
+                fs::write(cases.join(dir).join("probes.json"), probes(1)).unwrap();
+            }
+        }
+        let names = |filter| -> Vec<(String, bool)> {
+            load_all(&cases, &tests, filter)
+                .unwrap()
+                .into_iter()
+                .map(|case| (case.name, case.contents.is_ok()))
+                .collect()
+        };
+        let owned = |list: &[(&str, bool)]| -> Vec<(String, bool)> {
+            list.iter().map(|(n, ok)| ((*n).to_owned(), *ok)).collect()
+        };
+        assert_eq!(
+            names(None),
+            owned(&[
+                ("both", true),
+                ("both/g.v01", true),
+                ("both/g.v02", true),
+                ("broken/plb.json", false),
+                ("grid/g.v01", true),
+                ("grid/g.v02", true),
+            ])
+        );
+        assert_eq!(
+            names(Some("v02")),
+            owned(&[("both/g.v02", true), ("grid/g.v02", true)])
+        );
+        assert_eq!(
+            names(Some("grid")),
+            owned(&[("grid/g.v01", true), ("grid/g.v02", true)])
+        );
     }
 
     #[test]

@@ -3,20 +3,26 @@
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
-use anyhow::{bail, Context as _};
+use anyhow::{anyhow, bail, Context as _};
+use phigs_client::bif::plb::{run_verb_file, PlbOptions};
 use phigs_client::script::{self, Outcome};
 use phigs_client::{Client, ClientOptions};
 use phigs_protocol::{ImageFormat, Operation, Reply};
 use phigs_server::{Server, ServerConfig};
 use tokio::runtime::Runtime;
 
-use crate::case::{normalise_line_endings, Contents, Expectations, Probe};
+use crate::case::{normalise_line_endings, Contents, Expectations, Kind, Probe};
 use crate::expected::Expected;
 use crate::picture::Picture;
+use crate::plb::{Variant, PLB_WORKSTATION};
 use crate::{trace, Backend};
 
 /// The longest one case may take on one backend, server start included.
 const CASE_TIMEOUT: Duration = Duration::from_secs(60);
+
+/// The longest one grid variant may take on one backend: a whole verb file
+/// on a 900x720 workstation.
+const PLB_TIMEOUT: Duration = Duration::from_secs(180);
 
 /// The result of one case on one backend.
 pub(crate) struct Check {
@@ -76,16 +82,10 @@ impl Check {
     }
 }
 
-/// Starts a fresh server on `backend`, runs the case's script on a new
-/// connection, fetches the picture (and the trace, when the case has a
-/// `trace.txt`) and checks errors, probes, the pictures the script fetched
-/// itself, the expected picture, the reference and the trace. Returns the check and the server's
-/// renderer name, when it started.
-pub(crate) fn run(
-    runtime: &Runtime,
-    backend: Backend,
-    contents: &Contents,
-) -> (Check, Option<String>) {
+/// Runs one case on a fresh server on `backend` (see [`run_script`] and
+/// [`run_plb`]). Returns the check and the server's renderer name, when it
+/// started.
+pub(crate) fn run(runtime: &Runtime, backend: Backend, kind: &Kind) -> (Check, Option<String>) {
     let started = Instant::now();
     let mut check = Check::new(backend);
     let entered = runtime.enter();
@@ -104,12 +104,26 @@ pub(crate) fn run(
     };
     drop(entered);
     let renderer = server.renderer_name().to_owned();
+    match kind {
+        Kind::Script(contents) => run_script(runtime, &server, contents, &mut check),
+        Kind::Plb(variant) => run_plb(runtime, &server, variant, &mut check),
+    }
+    drop(server);
+    check.elapsed = started.elapsed();
+    (check, Some(renderer))
+}
+
+/// Runs the case's script on a new connection to `server`, fetches the
+/// picture (and the trace, when the case has a `trace.txt`) and checks
+/// errors, probes, the pictures the script fetched itself, the expected
+/// picture, the reference and the trace.
+fn run_script(runtime: &Runtime, server: &Server, contents: &Contents, check: &mut Check) {
     let workstation = contents.expectations.workstation;
     let session = runtime.block_on(async {
         tokio::time::timeout(
             CASE_TIMEOUT,
             session(
-                &server,
+                server,
                 contents.script.clone(),
                 workstation,
                 contents.trace.is_some(),
@@ -118,7 +132,6 @@ pub(crate) fn run(
         .await
         .unwrap_or_else(|_| bail!("the case took longer than {CASE_TIMEOUT:?}"))
     });
-    drop(server);
     match session {
         Ok(Session {
             outcomes,
@@ -129,9 +142,9 @@ pub(crate) fn run(
                 &contents.script,
                 &outcomes,
                 &contents.expectations,
-                &mut check,
+                check,
             );
-            check_fetches(&outcomes, &contents.expectations, &mut check);
+            check_fetches(&outcomes, &contents.expectations, check);
             check_probes(
                 &picture,
                 &contents.expectations.probes,
@@ -161,8 +174,50 @@ pub(crate) fn run(
         }
         Err(error) => check.failures.push(format!("{error:#}")),
     }
-    check.elapsed = started.elapsed();
-    (check, Some(renderer))
+}
+
+/// Runs the variant's verb file on a new connection to `server` with the
+/// BIF executor, fetches the picture of workstation [`PLB_WORKSTATION`]
+/// and checks the variant's probes. An executor error fails the check with
+/// its message.
+fn run_plb(runtime: &Runtime, server: &Server, variant: &Variant, check: &mut Check) {
+    let picture = runtime.block_on(async {
+        tokio::time::timeout(PLB_TIMEOUT, plb_session(server, variant))
+            .await
+            .unwrap_or_else(|_| bail!("the verb file took longer than {PLB_TIMEOUT:?}"))
+    });
+    match picture {
+        Ok(picture) => {
+            check_probes(
+                &picture,
+                &variant.probes,
+                "",
+                &mut check.failures,
+                &mut check.marks,
+            );
+            check.picture = Some(picture);
+        }
+        Err(error) => check.failures.push(format!("{error:#}")),
+    }
+}
+
+async fn plb_session(server: &Server, variant: &Variant) -> anyhow::Result<Picture> {
+    let stream = server.connect_in_process();
+    let mut client = Client::over_stream(stream, ClientOptions::default())
+        .await
+        .context("the handshake failed")?;
+    let options = PlbOptions {
+        workstation: PLB_WORKSTATION,
+        ..PlbOptions::default()
+    };
+    run_verb_file(&mut client, &variant.verb, &options, &mut |_| {})
+        .await
+        .map_err(|error| anyhow!("{} did not run: {error}", variant.verb.display()))?;
+    let image = client
+        .fetch_image(PLB_WORKSTATION, ImageFormat::Rgba8)
+        .await
+        .with_context(|| format!("fetching the picture of workstation {PLB_WORKSTATION} failed"))?;
+    Picture::new(image.width, image.height, image.data).context("the fetched picture is malformed")
 }
 
 /// Compares `picture` with `other` (named `name` in messages), adding a
@@ -365,3 +420,4 @@ fn check_probes(
         }
     }
 }
+

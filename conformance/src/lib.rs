@@ -22,6 +22,13 @@
 //!   workstation after the script (the text form of its draw list,
 //!   `inquire_traversal_trace`), written by hand.
 //!
+//! A directory may instead (or as well) hold `plb.json`, a GPC Picture
+//! Level Benchmark visual test grid (see [`plb`](crate::plb)): each of its
+//! variants, a verb file of `client/tests/data/gpc/tests/`, is a case of
+//! its own named `<directory>/<verb file>`, run with the BIF executor on
+//! workstation 1 and checked with the variant's probe set (and, for wgpu,
+//! against the CPU picture). An executor error fails the check.
+//!
 //! # The contract
 //!
 //! [`run`] loads every case under a directory, sorted by name, and checks
@@ -76,6 +83,7 @@ mod case;
 mod check;
 mod expected;
 mod picture;
+mod plb;
 mod report;
 mod trace;
 
@@ -132,6 +140,9 @@ pub enum BackendSelection {
 pub struct RunOptions {
     /// The directory holding one directory per case.
     pub cases_dir: PathBuf,
+    /// The GPC `tests/` directory that the verb files of `plb.json` cases
+    /// are relative to.
+    pub gpc_tests_dir: PathBuf,
     /// Where the report is written.
     pub report_dir: PathBuf,
     /// The backends to check.
@@ -144,11 +155,17 @@ pub struct RunOptions {
 }
 
 impl RunOptions {
-    /// All cases of `cases_dir` on all backends, reporting to `report_dir`;
-    /// wgpu is required when the environment has `PHIGS_REQUIRE_GPU=1`.
+    /// All cases of `cases_dir` on all backends, reporting to `report_dir`,
+    /// with the GPC verb files of the client crate's test data
+    /// (`client/tests/data/gpc/tests`); wgpu is required when the
+    /// environment has `PHIGS_REQUIRE_GPU=1`.
     pub fn new(cases_dir: PathBuf, report_dir: PathBuf) -> Self {
         Self {
             cases_dir,
+            gpc_tests_dir: PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../client/tests/data/gpc/tests"
+            )),
             report_dir,
             backends: BackendSelection::All,
             filter: None,
@@ -186,7 +203,11 @@ enum Plan {
 /// itself could not be made (no cases, an unwritable report), not that a
 /// case failed: that is in the [`Summary`].
 pub fn run(options: &RunOptions) -> anyhow::Result<Summary> {
-    let cases = case::load_all(&options.cases_dir, options.filter.as_deref())?;
+    let cases = case::load_all(
+        &options.cases_dir,
+        &options.gpc_tests_dir,
+        options.filter.as_deref(),
+    )?;
     ensure!(
         !cases.is_empty(),
         "no cases in {}{}",

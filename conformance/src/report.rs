@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 
-use crate::case::Case;
+use crate::case::{Case, Kind};
 use crate::check::Check;
 use crate::expected::{Expected, DEFAULT_FAILING_SHARE, DEFAULT_THRESHOLD};
 use crate::picture::Picture;
@@ -46,25 +46,17 @@ impl Report {
         let case_dir = self.dir.join(&case.name);
         fs::create_dir_all(&case_dir)
             .with_context(|| format!("cannot create {}", case_dir.display()))?;
-        let reference = case
-            .contents
-            .as_ref()
-            .ok()
-            .and_then(|c| c.reference.as_ref());
+        let reference = case.contents.as_ref().ok().and_then(Kind::reference);
         if let Some(reference) = reference {
             reference.write_png(&case_dir.join("reference.png"))?;
         }
-        let expected = case
-            .contents
-            .as_ref()
-            .ok()
-            .and_then(|c| c.expected.as_ref());
+        let expected = case.contents.as_ref().ok().and_then(Kind::expected);
         if let Some(expected) = expected {
             expected.picture.write_png(&case_dir.join("expected.png"))?;
         }
         let passed = checks.iter().all(Check::passed);
         let description = match &case.contents {
-            Ok(contents) => escape(&contents.expectations.description),
+            Ok(kind) => escape(&kind.description()),
             Err(error) => format!("<em>does not load:</em> {}", escape(&format!("{error:#}"))),
         };
         let _ = write!(

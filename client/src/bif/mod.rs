@@ -32,10 +32,14 @@
 //!   vertex count is not rows x columns) comes back as [`BifWarning`]s.
 
 pub mod ast;
+pub mod colours;
 pub mod error;
 pub mod lexer;
 pub mod parser;
+pub mod plb;
+pub mod report;
 pub mod translate;
+pub mod workstation;
 
 use std::path::{Path, PathBuf};
 

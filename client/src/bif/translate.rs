@@ -33,6 +33,7 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use phigs_protocol::{
     CompositionType, EdgeFlag, GeneralColour, InteriorStyle, Matrix4, Operation, Points3,
@@ -40,6 +41,7 @@ use phigs_protocol::{
 };
 
 use super::ast::{self, Axis, Composition, Entity, Statement, Structure};
+use super::colours::ColourTable;
 use super::GeometryFile;
 
 /// How many entries the matrix table has (ids 0 to 255).
@@ -157,6 +159,37 @@ pub fn rotation_xyz(degrees: [f64; 3]) -> Rows {
     multiply(&z, &multiply(&y, &x))
 }
 
+/// The inverse of `m`, or `None` when it is singular (Gauss-Jordan with
+/// partial pivoting).
+pub fn invert(m: &Rows) -> Option<Rows> {
+    let mut a = *m;
+    let mut inverse = IDENTITY;
+    for column in 0..4 {
+        let pivot =
+            (column..4).max_by(|&i, &j| a[i][column].abs().total_cmp(&a[j][column].abs()))?;
+        if a[pivot][column].abs() < 1e-12 {
+            return None;
+        }
+        a.swap(column, pivot);
+        inverse.swap(column, pivot);
+        let scale = a[column][column];
+        for k in 0..4 {
+            a[column][k] /= scale;
+            inverse[column][k] /= scale;
+        }
+        for row in 0..4 {
+            if row != column {
+                let factor = a[row][column];
+                for k in 0..4 {
+                    a[row][k] -= factor * a[column][k];
+                    inverse[row][k] -= factor * inverse[column][k];
+                }
+            }
+        }
+    }
+    Some(inverse)
+}
+
 /// The f32 [`Matrix4`] of `rows`.
 pub fn to_matrix4(rows: &Rows) -> Matrix4 {
     Matrix4 {
@@ -201,7 +234,26 @@ impl MatrixTable {
 pub struct Translator {
     /// The matrix table.
     pub matrices: MatrixTable,
-    structures: HashMap<i64, Vec<(PathBuf, Statement)>>,
+    /// The colour table, for colours given by index in vertex and facet
+    /// data.
+    pub colours: ColourTable,
+    structures: HashMap<i64, Arc<Vec<(PathBuf, Statement)>>>,
+    /// Where the `APPLY_TO_*` elements of the structure being compiled
+    /// stand in its operations.
+    apply_positions: Vec<usize>,
+}
+
+/// A structure translated for a server: its operations (open, elements,
+/// close, so an element's position is its index) and the positions of the
+/// elements whose value comes from the matrix table when traversed
+/// (`APPLY_TO_*`, including those of structures it calls), in traversal
+/// order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Compiled {
+    /// `OpenStructure`, the elements, `CloseStructure`.
+    pub operations: Vec<Operation>,
+    /// Indices into `operations` of the `APPLY_TO_*` elements.
+    pub apply_positions: Vec<usize>,
 }
 
 /// Where the entity being translated is, for errors.
@@ -335,13 +387,52 @@ impl Translator {
     /// `CALL_STRUCTURE`; a structure defined again is appended to.
     pub fn define(&mut self, file: &Path, geometry: &GeometryFile) {
         for structure in &geometry.structures {
-            self.structures.entry(structure.id).or_default().extend(
+            Arc::make_mut(self.structures.entry(structure.id).or_default()).extend(
                 structure
                     .body
                     .iter()
                     .map(|statement| (file.to_path_buf(), statement.clone())),
             );
         }
+    }
+
+    /// The statements of structure `id` as [`Translator::define`] made them
+    /// known, each with its file; `None` for a structure never defined.
+    pub fn body(&self, id: i64) -> Option<Arc<Vec<(PathBuf, Statement)>>> {
+        self.structures.get(&id).cloned()
+    }
+
+    /// Forgets every structure (`CLEAR_GEOMETRY`).
+    pub fn clear_structures(&mut self) {
+        self.structures.clear();
+    }
+
+    /// Translates structure `id` as defined so far (an undefined one is
+    /// empty) without changing the matrix table: the `APPLY_TO_*` elements
+    /// take the values they would have if it were traversed now, and their
+    /// positions are recorded so that a traversal can patch them.
+    pub fn compile(&mut self, id: i64) -> Result<Compiled, TranslateError> {
+        let body = self.structures.get(&id).cloned().unwrap_or_default();
+        let structure_id = i32::try_from(id).map_err(|_| TranslateError::Invalid {
+            entity: "EXECUTE_STRUCTURE",
+            reason: format!("structure {id} is out of range"),
+            file: body.first().map(|(f, _)| f.clone()).unwrap_or_default(),
+            line: body.first().map_or(0, |(_, s)| s.at.line),
+            column: body.first().map_or(0, |(_, s)| s.at.column),
+        })?;
+        let saved = self.matrices.clone();
+        self.apply_positions.clear();
+        let mut operations = vec![Operation::OpenStructure { id: structure_id }];
+        let translated = body
+            .iter()
+            .try_for_each(|(file, statement)| self.statement(file, statement, &mut operations, 0));
+        self.matrices = saved;
+        translated?;
+        operations.push(Operation::CloseStructure);
+        Ok(Compiled {
+            operations,
+            apply_positions: std::mem::take(&mut self.apply_positions),
+        })
     }
 
     /// The operations that build `structure` (which stands in `file`):
@@ -398,7 +489,7 @@ impl Translator {
                         )));
                     }
                     let body = self.structures.get(id).cloned().unwrap_or_default();
-                    for (callee_file, callee) in &body {
+                    for (callee_file, callee) in body.iter() {
                         self.statement(callee_file, callee, out, depth + 1)?;
                     }
                     return Ok(());
@@ -412,12 +503,12 @@ impl Translator {
                     points: points2(points),
                 },
                 Entity::Line3(line) => {
-                    if line.data.vertex_colour_indices.is_some() {
-                        return Err(place.invalid(
-                            "VERTEX_COLOR_INDICES are not supported (vertex colours are RGB)",
-                        ));
-                    }
-                    match &line.data.vertex_colours {
+                    let colours = self.data_colours(
+                        place,
+                        line.data.vertex_colours.as_ref(),
+                        line.data.vertex_colour_indices.as_ref(),
+                    )?;
+                    match &colours {
                         None => Operation::Polyline3 {
                             points: points3(&line.points),
                         },
@@ -440,19 +531,19 @@ impl Translator {
                 },
                 Entity::Polygon3(polygon) => {
                     let data = &polygon.data;
-                    if data.vertex_colour_indices.is_some() || data.facet_colour_indices.is_some() {
-                        return Err(place
-                            .invalid("colour indices in vertex or facet data are not supported"));
-                    }
-                    if data.edge_visibility.is_some() {
-                        return Err(place.invalid("EDGE_VISIBILITY is not supported here"));
-                    }
+                    elements::no_edge_visibility(place, data.edge_visibility.is_some())?;
+                    let vertex_colours = self.data_colours(
+                        place,
+                        data.vertex_colours.as_ref(),
+                        data.vertex_colour_indices.as_ref(),
+                    )?;
+                    let facet_colours = self.data_colours(
+                        place,
+                        data.facet_colours.as_ref(),
+                        data.facet_colour_indices.as_ref(),
+                    )?;
                     Operation::FillAreaSet3Data {
-                        facet_colour: single_facet(
-                            place,
-                            "facet colours",
-                            data.facet_colours.as_ref(),
-                        )?,
+                        facet_colour: single_facet(place, "facet colours", facet_colours.as_ref())?,
                         facet_normal: single_facet(
                             place,
                             "facet normals",
@@ -461,20 +552,23 @@ impl Translator {
                         boundaries: vec![vertex_data(
                             place,
                             &polygon.points,
-                            data.vertex_colours.as_ref(),
+                            vertex_colours.as_ref(),
                             data.vertex_normals.as_ref(),
                         )?],
                     }
                 }
                 Entity::FillAreaSet3(set) => {
                     let data = &set.data;
-                    if data.vertex_colour_indices.is_some() || data.facet_colour_index.is_some() {
-                        return Err(place
-                            .invalid("colour indices in vertex or facet data are not supported"));
-                    }
-                    if data.edge_visibility.is_some() {
-                        return Err(place.invalid("EDGE_VISIBILITY is not supported"));
-                    }
+                    elements::no_edge_visibility(place, data.edge_visibility.is_some())?;
+                    let vertex_colours = self.contour_colours(
+                        place,
+                        data.vertex_colours.as_ref(),
+                        data.vertex_colour_indices.as_ref(),
+                    )?;
+                    let facet_colour = match data.facet_colour_index {
+                        Some(index) => Some(self.indexed_colour(place, index)?),
+                        None => data.facet_colour,
+                    };
                     let per_contour =
                         |what: &str, groups: Option<&Vec<Vec<[f64; 3]>>>| match groups {
                             Some(groups) if groups.len() != set.contours.len() => Err(place
@@ -485,7 +579,7 @@ impl Translator {
                                 ))),
                             _ => Ok(()),
                         };
-                    per_contour("vertex colour", data.vertex_colours.as_ref())?;
+                    per_contour("vertex colour", vertex_colours.as_ref())?;
                     per_contour("vertex normal", data.vertex_normals.as_ref())?;
                     let boundaries = set
                         .contours
@@ -495,13 +589,13 @@ impl Translator {
                             vertex_data(
                                 place,
                                 contour,
-                                data.vertex_colours.as_ref().and_then(|c| c.get(i)),
+                                vertex_colours.as_ref().and_then(|c| c.get(i)),
                                 data.vertex_normals.as_ref().and_then(|n| n.get(i)),
                             )
                         })
                         .collect::<Result<_, _>>()?;
                     Operation::FillAreaSet3Data {
-                        facet_colour: data.facet_colour.as_ref().map(point3),
+                        facet_colour: facet_colour.as_ref().map(point3),
                         facet_normal: data.facet_normal.as_ref().map(point3),
                         boundaries,
                     }
@@ -652,13 +746,25 @@ impl Translator {
                 Entity::ApplyToLocal3 {
                     matrix,
                     composition: c,
-                } => Operation::SetLocalTransformation3 {
-                    matrix: to_matrix4(&place.matrix(&self.matrices, *matrix)?),
-                    composition: composition(*c),
-                },
-                Entity::ApplyToGlobal3(matrix) => Operation::SetGlobalTransformation3 {
-                    matrix: to_matrix4(&place.matrix(&self.matrices, *matrix)?),
-                },
+                } => {
+                    self.apply_positions.push(out.len());
+                    Operation::SetLocalTransformation3 {
+                        matrix: to_matrix4(&place.matrix(&self.matrices, *matrix)?),
+                        composition: composition(*c),
+                    }
+                }
+                Entity::ApplyToGlobal3(matrix) => {
+                    self.apply_positions.push(out.len());
+                    Operation::SetGlobalTransformation3 {
+                        matrix: to_matrix4(&place.matrix(&self.matrices, *matrix)?),
+                    }
+                }
+                Entity::InvertMatrix3(m) => {
+                    let inverse = invert(&place.matrix(&self.matrices, *m)?)
+                        .ok_or_else(|| place.invalid(format!("matrix {m} is singular")))?;
+                    self.set_matrix(place, *m, |_| inverse)?;
+                    return Ok(());
+                }
                 Entity::LocalTransformation3 {
                     matrix,
                     composition: c,
@@ -670,7 +776,7 @@ impl Translator {
                     matrix: to_matrix4(matrix),
                 },
 
-                _ => return Err(place.unsupported()),
+                _ => return self.element(place, out),
             };
         out.push(operation);
         Ok(())
@@ -709,6 +815,8 @@ pub fn translate_structure(
 ) -> Result<Vec<Operation>, TranslateError> {
     Translator::new().structure(file, structure)
 }
+
+mod elements;
 
 #[cfg(test)]
 mod tests;

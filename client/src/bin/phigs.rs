@@ -1,11 +1,13 @@
 //! `phigs`: run Phigs scripts against a server or an embedded one.
 
+use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Context as _;
 use clap::{Parser, Subcommand};
 use phigs_client::bench::{self, BenchConfig};
+use phigs_client::bif::plb::{run_verb_file, PlbOptions, Progress};
 use phigs_client::protocol::{ImageFormat, Operation, Reply};
 use phigs_client::{inspect, script, Client, ClientOptions, ServerAddr};
 use tokio::io::DuplexStream;
@@ -76,6 +78,23 @@ enum Command {
     Inspect {
         #[command(subcommand)]
         what: Option<InspectCommand>,
+    },
+    /// Run a GPC Picture Level Benchmark verb file (BIF): each test loop's
+    /// frames traversed and rendered on an offscreen workstation, with a
+    /// progress bar per test and a final table of frames per second.
+    Plb {
+        /// The verb file (`*.vrb`, `tests/*.vNN`).
+        file: PathBuf,
+        /// Write report.json, report.md and the last frame of each test
+        /// (test-NN.png) into this directory.
+        #[arg(long, value_name = "DIR")]
+        report: Option<PathBuf>,
+        /// The picture size, instead of the file's (900x720 by default).
+        #[arg(long, value_name = "WxH", value_parser = parse_size)]
+        size: Option<(u32, u32)>,
+        /// Run at most this many frames of each test.
+        #[arg(long, value_name = "N")]
+        frames_limit: Option<u64>,
     },
     /// Administer a running daemon.
     Admin {
@@ -245,6 +264,34 @@ fn run(args: Args) -> anyhow::Result<bool> {
                     },
             } => import_urdf(&args, file, *father, *first_id).await,
             Command::Bench(bench) => run_bench(&args, bench).await,
+            Command::Plb {
+                file,
+                report,
+                size,
+                frames_limit,
+            } => {
+                let mut client = connect(&args).await?;
+                let options = PlbOptions {
+                    size: *size,
+                    frames_limit: *frames_limit,
+                    ..PlbOptions::default()
+                };
+                let mut bar = ProgressBar::new();
+                let result = run_verb_file(&mut client, file, &options, &mut |p| bar.show(p)).await;
+                bar.finish();
+                let outcome = result?;
+                print!("{}", outcome.table());
+                for note in &outcome.notes {
+                    eprintln!("note: {note}");
+                }
+                if let Some(directory) = report {
+                    let written = outcome.write(directory).with_context(|| {
+                        format!("cannot write the report to {}", directory.display())
+                    })?;
+                    eprintln!("report: {} files in {}", written.len(), directory.display());
+                }
+                Ok(true)
+            }
             Command::Inspect { what } => {
                 let mut client = connect(&args).await?;
                 match what {
@@ -431,6 +478,71 @@ fn embedded_server(backend: &str) -> anyhow::Result<impl Fn() -> DuplexStream> {
 #[cfg(not(feature = "embedded"))]
 fn embedded_server(_backend: &str) -> anyhow::Result<fn() -> DuplexStream> {
     anyhow::bail!("this phigs was built without the embedded server: pass --server ADDR")
+}
+
+/// `WxH` as a picture size.
+fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let (width, height) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("{text:?} is not WxH"))?;
+    let dimension = |part: &str| {
+        part.parse::<u32>()
+            .ok()
+            .filter(|&value| value > 0)
+            .ok_or_else(|| format!("{part:?} is not a positive whole number of pixels"))
+    };
+    Ok((dimension(width)?, dimension(height)?))
+}
+
+/// One line on standard error per test, redrawn in place as frames finish
+/// when standard error is a terminal.
+struct ProgressBar {
+    terminal: bool,
+    open: bool,
+}
+
+impl ProgressBar {
+    const WIDTH: u64 = 30;
+
+    fn new() -> Self {
+        Self {
+            terminal: std::io::stderr().is_terminal(),
+            open: false,
+        }
+    }
+
+    fn show(&mut self, progress: Progress) {
+        match progress {
+            Progress::TestStarted { number, frames } => {
+                self.finish();
+                if !self.terminal {
+                    eprintln!("test {number}: {frames} frames");
+                }
+                self.open = true;
+            }
+            Progress::Frame {
+                number,
+                frame,
+                frames,
+            } if self.terminal => {
+                let filled = (frame * Self::WIDTH)
+                    .checked_div(frames)
+                    .unwrap_or(Self::WIDTH);
+                let bar: String = (0..Self::WIDTH)
+                    .map(|i| if i < filled { '#' } else { '.' })
+                    .collect();
+                eprint!("\rtest {number}: [{bar}] {frame}/{frames} frames");
+            }
+            Progress::Frame { .. } => {}
+        }
+    }
+
+    fn finish(&mut self) {
+        if self.open && self.terminal {
+            eprintln!();
+        }
+        self.open = false;
+    }
 }
 
 fn load(path: &Path) -> anyhow::Result<Vec<Operation>> {
