@@ -69,10 +69,9 @@
 //!   `DEPTHCUE_INDEX` outside 1 to 20 is 0.
 
 use phigs_protocol::{
-    CullingMode, CurveApproximation, DistinguishingMode, FacetData, FillAreaSetData,
-    GeneralColour, HorizontalAlignment, Operation, Points3, ReflectanceEquation,
-    ReflectanceProperties, ShadingMethod, SurfaceApproximation, TextPath, VertexData,
-    VerticalAlignment,
+    CullingMode, CurveApproximation, DistinguishingMode, FacetData, FillAreaSetData, GeneralColour,
+    HorizontalAlignment, Operation, Points3, ReflectanceEquation, ReflectanceProperties,
+    ShadingMethod, SurfaceApproximation, TextPath, VertexData, VerticalAlignment,
 };
 
 use super::{point3, points3, Place, TranslateError, Translator};
@@ -273,9 +272,7 @@ impl Translator {
             },
 
             // Hidden surfaces, depth cue, lights, views.
-            Entity::HlhsRemoval(on) => Operation::SetHlhsrIdentifier {
-                id: i32::from(*on),
-            },
+            Entity::HlhsRemoval(on) => Operation::SetHlhsrIdentifier { id: i32::from(*on) },
             Entity::DepthCueIndex(index) => Operation::SetDepthCueIndex {
                 index: if (1..=DEPTH_CUE_TABLE_SIZE).contains(index) {
                     place.int(*index)?
@@ -296,9 +293,9 @@ impl Translator {
                 };
                 let (activate, deactivate) = (lights(&state.activate), lights(&state.deactivate));
                 if let Some(both) = activate.iter().find(|id| deactivate.contains(id)) {
-                    return Err(place.invalid(format!(
-                        "light {both} is both activated and deactivated"
-                    )));
+                    return Err(
+                        place.invalid(format!("light {both} is both activated and deactivated"))
+                    );
                 }
                 Operation::SetLightSourceState {
                     activate,
@@ -427,7 +424,13 @@ impl Translator {
         let facets = vertices - 2;
         Ok(Operation::TriangleStrip3Data {
             facets: FacetData {
-                colours: counted(place, "facet colours", facet_colours.as_deref(), facets, "facets")?,
+                colours: counted(
+                    place,
+                    "facet colours",
+                    facet_colours.as_deref(),
+                    facets,
+                    "facets",
+                )?,
                 normals: counted(
                     place,
                     "facet normals",
@@ -489,8 +492,13 @@ impl Translator {
             data.facet_colours.as_ref(),
             data.facet_colour_indices.as_ref(),
         )?;
-        let facet_colours =
-            counted(place, "facet colours", facet_colours.as_deref(), facets, "facets")?;
+        let facet_colours = counted(
+            place,
+            "facet colours",
+            facet_colours.as_deref(),
+            facets,
+            "facets",
+        )?;
         let facet_normals = counted(
             place,
             "facet normals",
@@ -506,12 +514,15 @@ impl Translator {
                 let indices = connectivity
                     .iter()
                     .map(|&v| {
-                        usize::try_from(v).ok().filter(|&v| v < vertices).ok_or_else(|| {
-                            place.invalid(format!(
+                        usize::try_from(v)
+                            .ok()
+                            .filter(|&v| v < vertices)
+                            .ok_or_else(|| {
+                                place.invalid(format!(
                                 "facet {} names vertex {v}, not one of the {vertices} (0-based)",
                                 f + 1
                             ))
-                        })
+                            })
                     })
                     .collect::<Result<Vec<usize>, _>>()?;
                 let pick = |list: &Option<Points3>| {
@@ -523,7 +534,10 @@ impl Translator {
                     facet_normal: facet_normals.as_ref().map(|n| n.0[f]),
                     boundaries: vec![VertexData {
                         positions: Points3(
-                            indices.iter().map(|&v| point3(&polygons.points[v])).collect(),
+                            indices
+                                .iter()
+                                .map(|&v| point3(&polygons.points[v]))
+                                .collect(),
                         ),
                         colours: pick(&vertex_colours),
                         normals: pick(&vertex_normals),
@@ -555,10 +569,9 @@ fn counted(
     of: &str,
 ) -> Result<Option<Points3>, TranslateError> {
     match list {
-        Some(list) if list.len() != expected => Err(place.invalid(format!(
-            "{} {what} for {expected} {of}",
-            list.len()
-        ))),
+        Some(list) if list.len() != expected => {
+            Err(place.invalid(format!("{} {what} for {expected} {of}", list.len())))
+        }
         Some(list) => Ok(Some(points3(list))),
         None => Ok(None),
     }
@@ -689,7 +702,11 @@ fn gen_sphere(place: Place<'_>, sphere: &ast::GenSphere3) -> Result<Operation, T
     // The unit sphere's point at longitude index `r`, latitude index `c`
     // (fractional for a cell's middle); the last meridian is the first.
     let direction = |r: f64, c: f64| {
-        let longitude = if r == meridians { 0.0 } else { 2.0 * PI * r / meridians };
+        let longitude = if r == meridians {
+            0.0
+        } else {
+            2.0 * PI * r / meridians
+        };
         let latitude = PI * c / steps;
         let (sin_lat, cos_lat) = latitude.sin_cos();
         let (sin_long, cos_long) = longitude.sin_cos();
@@ -904,7 +921,9 @@ fn nurbs_surface(
     }
     let (u_order, columns) = order_and_count(place, "u", surface.u_order, surface.u_count)?;
     let (v_order, rows) = order_and_count(place, "v", surface.v_order, surface.v_count)?;
-    let count = (columns as usize).checked_mul(rows as usize).unwrap_or(usize::MAX);
+    let count = (columns as usize)
+        .checked_mul(rows as usize)
+        .unwrap_or(usize::MAX);
     let (control_points, weights) =
         control_points(place, surface.rationality, &surface.control, count)?;
     Ok(Operation::NonUniformBSplineSurface {
@@ -931,9 +950,9 @@ fn nurbs_curve(place: Place<'_>, curve: &ast::NurbsCurve) -> Result<Operation, T
         )));
     }
     let count = curve.control.len() / size;
-    let (order, count_u32) =
-        order_and_count(place, "curve", curve.order, count as i64)?;
-    let (control_points, weights) = control_points(place, curve.rationality, &curve.control, count)?;
+    let (order, count_u32) = order_and_count(place, "curve", curve.order, count as i64)?;
+    let (control_points, weights) =
+        control_points(place, curve.rationality, &curve.control, count)?;
     let knots = knots(place, "KNOTS", curve.knots.as_ref(), order, count_u32)?;
     let parameter_range = [knots[order as usize - 1], knots[count]];
     Ok(Operation::NonUniformBSplineCurve {

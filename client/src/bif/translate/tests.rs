@@ -5,8 +5,10 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use phigs_protocol::{
-    CompositionType, EdgeFlag, GeneralColour, InteriorStyle, Matrix4, Operation, Points3,
-    PolylineShadingMethod, TextPrecision, VertexData,
+    CompositionType, CullingMode, CurveApproximation, DistinguishingMode, EdgeFlag, FacetData,
+    FillAreaSetData, GeneralColour, HorizontalAlignment, InteriorStyle, Matrix4, Operation,
+    Points3, PolylineShadingMethod, ReflectanceEquation, ReflectanceProperties, ShadingMethod,
+    SurfaceApproximation, TextPath, TextPrecision, VertexData, VerticalAlignment,
 };
 
 use super::{TranslateError, Translator};
@@ -525,12 +527,12 @@ fn matrix_ids_and_the_stack_are_checked() {
 #[test]
 fn an_entity_not_translated_is_unsupported_with_its_position() {
     let result = translate(
-        "BEGIN_STRUCTURE 1;\nLINE3 0 0 0 1 1 1;\n  TRIANGLE3 0 0 0 1 0 0 0 1 0;\nEND_STRUCTURE;",
+        "BEGIN_STRUCTURE 1;\nLINE3 0 0 0 1 1 1;\n  PIXEL_MAP3 0 0 0 1 1 INTENSITY_VALUES { 255 };\nEND_STRUCTURE;",
     );
     assert_eq!(
         result,
         Err(TranslateError::Unsupported {
-            entity: "TRIANGLE3",
+            entity: "PIXEL_MAP3",
             file: FILE.into(),
             line: 3,
             column: 3,
@@ -539,7 +541,7 @@ fn an_entity_not_translated_is_unsupported_with_its_position() {
     if let Err(error) = result {
         assert_eq!(
             error.to_string(),
-            "test.geo:3:3: TRIANGLE3 is not supported by the translation"
+            "test.geo:3:3: PIXEL_MAP3 is not supported by the translation"
         );
     }
 }
@@ -594,4 +596,745 @@ fn cube_geo_translates_to_six_coloured_polygons() {
     assert_eq!(counts, expected);
     // BIF indices 2 6 3 4 5 7, each one more in PHIGS.
     assert_eq!(indices, vec![3, 7, 4, 5, 6, 8]);
+}
+
+// The elements of `elements.rs`.
+
+/// The elements of `body` translated by `translator` (open and close
+/// dropped).
+fn elements_with(translator: &mut Translator, body: &str) -> Vec<Operation> {
+    let source = format!("BEGIN_STRUCTURE 1;\n{body}\nEND_STRUCTURE;\n");
+    let file = parse(&source);
+    let mut operations = match translator.structure(Path::new(FILE), &file.structures[0]) {
+        Ok(operations) => operations,
+        Err(error) => panic!("translation failed: {error}"),
+    };
+    operations.pop();
+    operations.remove(0);
+    operations
+}
+
+/// The error translating `body` gives.
+fn error(body: &str) -> TranslateError {
+    match translate(&format!("BEGIN_STRUCTURE 1;\n{body}\nEND_STRUCTURE;\n")) {
+        Ok(operations) => panic!("{body} translated to {operations:?}"),
+        Err(error) => error,
+    }
+}
+
+fn invalid(entity: &'static str, reason: &str, line: u32, column: u32) -> TranslateError {
+    TranslateError::Invalid {
+        entity,
+        reason: reason.to_string(),
+        file: FILE.into(),
+        line,
+        column,
+    }
+}
+
+fn assert_points_close(actual: &Points3, expected: &[[f32; 3]]) {
+    assert_eq!(
+        actual.len(),
+        expected.len(),
+        "{actual:?} is not {expected:?}"
+    );
+    for (a, e) in actual.0.iter().flatten().zip(expected.iter().flatten()) {
+        assert!((a - e).abs() < 1e-6, "{actual:?} is not {expected:?}");
+    }
+}
+
+/// The Newell normal of a ring of points (counter-clockwise about it).
+fn newell(ring: &[[f32; 3]]) -> [f32; 3] {
+    let mut n = [0.0; 3];
+    for (i, a) in ring.iter().enumerate() {
+        let b = ring[(i + 1) % ring.len()];
+        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    n
+}
+
+#[test]
+fn triangle3_becomes_a_triangle_strip_with_its_facet_data() {
+    // 4 vertices make 4 - 2 = 2 triangles: 2 facet colours, 4 normals.
+    let operations = elements(
+        "TRIANGLE3 0 0 0  1 0 0  0 1 0  1 1 0
+            FACET_COLORS { 1 0 0  0 0 1 }
+            VERTEX_NORMALS { 0 0 1  0 0 1  0 0 1  0 0 1 };",
+    );
+    assert_eq!(
+        operations,
+        vec![Operation::TriangleStrip3Data {
+            facets: FacetData {
+                colours: Some(points(&[[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])),
+                normals: None,
+            },
+            vertices: VertexData {
+                positions: points(&[
+                    [0.0, 0.0, 0.0],
+                    [1.0, 0.0, 0.0],
+                    [0.0, 1.0, 0.0],
+                    [1.0, 1.0, 0.0]
+                ]),
+                colours: None,
+                normals: Some(points(&[[0.0, 0.0, 1.0]; 4])),
+            },
+        }]
+    );
+    // Three facet colours for the two triangles are refused, with the
+    // counts and the entity's position.
+    assert_eq!(
+        error("TRIANGLE3 0 0 0 1 0 0 0 1 0 1 1 0 FACET_COLORS { 1 0 0 0 1 0 0 0 1 };"),
+        invalid("TRIANGLE3", "3 facet colours for 2 facets", 2, 1)
+    );
+    assert_eq!(
+        error("TRIANGLE3 0 0 0 1 0 0;"),
+        invalid("TRIANGLE3", "2 vertices make no triangle", 2, 1)
+    );
+}
+
+#[test]
+fn quad_mesh3_reaches_the_server_transposed_so_its_cells_turn_the_bif_way() {
+    // backface.d21's second mesh, the square x -70..35, y -35..70, which
+    // the DOC shows front facing. BIF rows: P[0] = (-70,70) (35,70),
+    // P[1] = (-70,-35) (35,-35); BIF's normal (P[1][0] - P[0][0]) x
+    // (P[0][1] - P[0][0]) = (0,-105,0) x (105,0,0) = (0,0,+11025): front.
+    let operations = elements(
+        "QUAD_MESH3 2 2  -70 70 0  35 70 0  -70 -35 0  35 -35 0
+            VERTEX_COLORS { 1 0 0  0 1 0  0 0 1  1 1 1 }
+            FACET_COLORS { 1 1 0 };",
+    );
+    // Transposed: mesh row 0 is BIF column 0 (P[0][0], P[1][0]), mesh
+    // row 1 BIF column 1 (P[0][1], P[1][1]); the colours go with them.
+    let Some(Operation::QuadrilateralMesh3Data {
+        columns,
+        rows,
+        facets,
+        vertices,
+    }) = operations.first()
+    else {
+        panic!("not a mesh: {operations:?}");
+    };
+    assert_eq!((*columns, *rows), (2, 2));
+    assert_eq!(
+        vertices.positions,
+        points(&[
+            [-70.0, 70.0, 0.0],
+            [-70.0, -35.0, 0.0],
+            [35.0, 70.0, 0.0],
+            [35.0, -35.0, 0.0]
+        ])
+    );
+    assert_eq!(
+        vertices.colours,
+        Some(points(&[
+            [1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [0.0, 1.0, 0.0],
+            [1.0, 1.0, 1.0]
+        ]))
+    );
+    assert_eq!(facets.colours, Some(points(&[[1.0, 1.0, 0.0]])));
+    // The server's cell ring (row, col) (row, col+1) (row+1, col+1)
+    // (row+1, col): (-70,70) (-70,-35) (35,-35) (35,70), counter-clockwise
+    // seen from +z: Newell's normal is +z, as BIF's rule says.
+    let v = &vertices.positions.0;
+    let ring = [v[0], v[1], v[3], v[2]];
+    assert!(newell(&ring)[2] > 0.0, "{ring:?}");
+    assert_eq!(
+        error("QUAD_MESH3 2 2 0 0 0 1 0 0 0 1 0;"),
+        invalid("QUAD_MESH3", "3 vertices for a 2 x 2 mesh", 2, 1)
+    );
+    assert_eq!(
+        error("QUAD_MESH3 1 2 0 0 0 1 0 0;"),
+        invalid(
+            "QUAD_MESH3",
+            "a 1 x 2 mesh needs 2 or more rows and columns",
+            2,
+            1
+        )
+    );
+}
+
+#[test]
+fn index_polygons3_resolves_colour_indices_through_the_colour_table() {
+    let mut translator = Translator::new();
+    // BIF index 9 is defined; 2 and 4 keep their defaults (red, blue).
+    if let Err(reason) = translator.colours.set(9, [0.25, 0.5, 0.75]) {
+        panic!("{reason}");
+    }
+    let operations = elements_with(
+        &mut translator,
+        "INDEX_POLYGONS3 0 0 0  1 0 0  1 1 0  0 1 0
+            FACET_CONNECTIVITY { { 0 1 2 } { 0 2 3 } }
+            VERTEX_COLOR_INDICES { 2 4 9 2 }
+            FACET_NORMALS { 0 0 1  0 0 -1 };",
+    );
+    let red = [1.0, 0.0, 0.0];
+    let blue = [0.0, 0.0, 1.0];
+    let defined = [0.25, 0.5, 0.75];
+    assert_eq!(
+        operations,
+        vec![Operation::SetOfFillAreaSet3Data {
+            sets: vec![
+                FillAreaSetData {
+                    facet_colour: None,
+                    facet_normal: Some([0.0, 0.0, 1.0]),
+                    boundaries: vec![VertexData {
+                        positions: points(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]]),
+                        colours: Some(points(&[red, blue, defined])),
+                        normals: None,
+                    }],
+                },
+                FillAreaSetData {
+                    facet_colour: None,
+                    facet_normal: Some([0.0, 0.0, -1.0]),
+                    boundaries: vec![VertexData {
+                        positions: points(&[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]]),
+                        colours: Some(points(&[red, defined, red])),
+                        normals: None,
+                    }],
+                },
+            ],
+        }]
+    );
+    assert_eq!(
+        error("INDEX_POLYGONS3 0 0 0 1 0 0 1 1 0 FACET_CONNECTIVITY { { 0 1 3 } };"),
+        invalid(
+            "INDEX_POLYGONS3",
+            "facet 1 names vertex 3, not one of the 3 (0-based)",
+            2,
+            1
+        )
+    );
+    assert_eq!(
+        error(
+            "INDEX_POLYGONS3 0 0 0 1 0 0 1 1 0 FACET_CONNECTIVITY { { 0 1 2 } } \
+             EDGE_VISIBILITY { { 1 0 1 } };"
+        ),
+        invalid(
+            "INDEX_POLYGONS3",
+            "EDGE_VISIBILITY cannot be carried: the protocol's fill areas with data have no per-edge flags",
+            2,
+            1
+        )
+    );
+}
+
+#[test]
+fn colour_indices_in_line3_polygon3_and_fill_area_set3_data_become_rgb() {
+    // Defaults: BIF 3 green, 5 cyan, 6 magenta, 7 yellow.
+    let operations = elements(
+        "LINE3 0 0 0 1 1 1 VERTEX_COLOR_INDICES { 3 5 };
+         POLYGON3 0 0 0 1 0 0 0 1 0 FACET_COLOR_INDICES { 6 };
+         FILL_AREA_SET3 { 0 0 0 1 0 0 0 1 0 } VERTEX_COLOR_INDICES { { 7 3 5 } }
+            FACET_COLOR_INDICES { 3 };",
+    );
+    let positions = points(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+    assert_eq!(
+        operations,
+        vec![
+            Operation::PolylineSet3Data {
+                polylines: vec![VertexData {
+                    positions: points(&[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]),
+                    colours: Some(points(&[[0.0, 1.0, 0.0], [0.0, 1.0, 1.0]])),
+                    normals: None,
+                }],
+            },
+            Operation::FillAreaSet3Data {
+                facet_colour: Some([1.0, 0.0, 1.0]),
+                facet_normal: None,
+                boundaries: vec![VertexData {
+                    positions: positions.clone(),
+                    colours: None,
+                    normals: None,
+                }],
+            },
+            Operation::FillAreaSet3Data {
+                facet_colour: Some([0.0, 1.0, 0.0]),
+                facet_normal: None,
+                boundaries: vec![VertexData {
+                    positions,
+                    colours: Some(points(&[[1.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 1.0]])),
+                    normals: None,
+                }],
+            },
+        ]
+    );
+    assert_eq!(
+        error("LINE3 0 0 0 1 1 1 VERTEX_COLOR_INDICES { 3 255 };"),
+        invalid("LINE3", "colour index 255 is out of range", 2, 1)
+    );
+}
+
+#[test]
+fn gen_sphere3_2_1_is_a_3_by_3_mesh_facing_outward() {
+    // nlong 2, nlat 1: meridians at longitude 0, pi and 0 again (3 BIF
+    // rows), latitudes 0, pi/2, pi (3 BIF columns). Point (long p, lat t)
+    // = (cos p sin t, cos t, sin p sin t): row 0 (0,1,0) (1,0,0) (0,-1,0),
+    // row 1 (0,1,0) (-1,0,0) (0,-1,0), row 2 = row 0. The vertex normals
+    // are the same unit vectors. Facet (r, c) at the middle of its range:
+    // (0,0) p = pi/2, t = pi/4: (0, s, s) with s = sqrt(1/2); (0,1) t =
+    // 3pi/4: (0, -s, s); (1,0) p = 3pi/2: (0, s, -s); (1,1) (0, -s, -s).
+    let operations = elements("GEN_SPHERE3 2 1;");
+    let Some(Operation::QuadrilateralMesh3Data {
+        columns,
+        rows,
+        facets,
+        vertices,
+    }) = operations.first()
+    else {
+        panic!("not a mesh: {operations:?}");
+    };
+    assert_eq!((*columns, *rows), (3, 3));
+    // Transposed: mesh row j is BIF column j across the three meridians.
+    let (n, e, w, s) = (
+        [0.0, 1.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, -1.0, 0.0],
+    );
+    let grid = [n, n, n, e, w, e, s, s, s];
+    assert_points_close(&vertices.positions, &grid);
+    let Some(normals) = &vertices.normals else {
+        panic!("no vertex normals");
+    };
+    assert_points_close(normals, &grid);
+    // Mesh cell (row j, column i) is BIF facet (i, j).
+    let h = 0.5f32.sqrt();
+    let Some(facet_normals) = &facets.normals else {
+        panic!("no facet normals");
+    };
+    assert_points_close(
+        facet_normals,
+        &[[0.0, h, h], [0.0, h, -h], [0.0, -h, h], [0.0, -h, -h]],
+    );
+    // Each cell's ring turns the way its facet normal points (outward):
+    // cell (0, 0) is (0,1,0) (0,1,0) (-1,0,0) (1,0,0), whose Newell normal
+    // is (0, 0, 2) and has a positive dot product with (0, h, h).
+    let v = &vertices.positions.0;
+    let ring = [v[0], v[1], v[4], v[3]];
+    let normal = newell(&ring);
+    assert!(normal[1] * h + normal[2] * h > 0.0, "{normal:?}");
+
+    // Centre, radius and scale factors: the north pole of a sphere of
+    // radius 2 scaled by (1, 3, 1) about (1, 1, 1) is (1, 1 + 6, 1); the
+    // normal at the equator point of longitude 0 is (1, 0, 0) still.
+    let operations =
+        elements("GEN_SPHERE3 4 1 CENTER { 1 1 1 } RADIUS { 2 } SCALE_FACTORS { 1 3 1 };");
+    let Some(Operation::QuadrilateralMesh3Data { vertices, .. }) = operations.first() else {
+        panic!("not a mesh: {operations:?}");
+    };
+    assert_points_close(
+        &Points3(vertices.positions.0[..1].to_vec()),
+        &[[1.0, 7.0, 1.0]],
+    );
+    // Mesh row 1 (BIF column 1, the equator) starts with meridian 0.
+    assert_points_close(
+        &Points3(vertices.positions.0[5..6].to_vec()),
+        &[[3.0, 1.0, 1.0]],
+    );
+    assert_eq!(
+        error("GEN_SPHERE3 4 2 RADIUS { 0 };"),
+        invalid("GEN_SPHERE3", "radius 0 is not above 0", 2, 1)
+    );
+}
+
+#[test]
+fn gen_circles_are_polygons_counter_clockwise_about_their_normal() {
+    // 4 vertices at angles 0, 90, 180, 270 degrees, radius 2 about (1, 1).
+    let operations = elements("GEN_CIRCLE 4 CENTER { 1 1 } RADIUS { 2 };");
+    let Some(Operation::FillAreaSet3 { sets }) = operations.first() else {
+        panic!("not a fill area set: {operations:?}");
+    };
+    assert_eq!(sets.len(), 1);
+    assert_points_close(
+        &sets[0],
+        &[
+            [3.0, 1.0, 0.0],
+            [1.0, 3.0, 0.0],
+            [-1.0, 1.0, 0.0],
+            [1.0, -1.0, 0.0],
+        ],
+    );
+    // NORMAL +x: +x is along it, so the first axis is +y and the second
+    // x cross y = +z: (0,1,0) (0,0,1) (0,-1,0) (0,0,-1), plus the centre.
+    let operations = elements("GEN_CIRCLE3 4 CENTER { 5 0 0 } NORMAL { 2 0 0 };");
+    let Some(Operation::FillAreaSet3Data {
+        facet_colour: None,
+        facet_normal: Some(normal),
+        boundaries,
+    }) = operations.first()
+    else {
+        panic!("not a fill area set with data: {operations:?}");
+    };
+    assert_eq!(*normal, [1.0, 0.0, 0.0]);
+    assert_eq!(boundaries.len(), 1);
+    assert_points_close(
+        &boundaries[0].positions,
+        &[
+            [5.0, 1.0, 0.0],
+            [5.0, 0.0, 1.0],
+            [5.0, -1.0, 0.0],
+            [5.0, 0.0, -1.0],
+        ],
+    );
+    assert_eq!(boundaries[0].normals, Some(points(&[[1.0, 0.0, 0.0]; 4])));
+    assert!(newell(&boundaries[0].positions.0)[0] > 0.0);
+    assert_eq!(
+        error("GEN_CIRCLE 2;"),
+        invalid(
+            "GEN_CIRCLE",
+            "a circle of 2 vertices is not 3 to 1048576 vertices",
+            2,
+            1
+        )
+    );
+    assert_eq!(
+        error("GEN_CIRCLE3 8 NORMAL { 0 0 0 };"),
+        invalid(
+            "GEN_CIRCLE3",
+            "normal [0.0, 0.0, 0.0] has no direction",
+            2,
+            1
+        )
+    );
+}
+
+#[test]
+fn nurbs_take_clamped_uniform_knots_and_homogeneous_rational_points() {
+    let operations = elements(
+        "NON_UNIFORM_BSPLINE_SURFACE NON_RATIONAL 2 2 2 2
+            70 35 0  70 -70 0  -35 35 0  -35 -70 0 ;
+         NON_UNIFORM_BSPLINE_SURFACE RATIONAL 2 2 2 2
+            2 2 0 2  4 2 0 2  2 4 0 2  4 4 0 2 UKNOTS { 0 0 2 2 } ;",
+    );
+    assert_eq!(
+        operations,
+        vec![
+            Operation::NonUniformBSplineSurface {
+                u_order: 2,
+                v_order: 2,
+                u_knots: vec![0.0, 0.0, 1.0, 1.0],
+                v_knots: vec![0.0, 0.0, 1.0, 1.0],
+                columns: 2,
+                rows: 2,
+                control_points: points(&[
+                    [70.0, 35.0, 0.0],
+                    [70.0, -70.0, 0.0],
+                    [-35.0, 35.0, 0.0],
+                    [-35.0, -70.0, 0.0]
+                ]),
+                weights: None,
+            },
+            Operation::NonUniformBSplineSurface {
+                u_order: 2,
+                v_order: 2,
+                u_knots: vec![0.0, 0.0, 2.0, 2.0],
+                v_knots: vec![0.0, 0.0, 1.0, 1.0],
+                columns: 2,
+                rows: 2,
+                control_points: points(&[
+                    [1.0, 1.0, 0.0],
+                    [2.0, 1.0, 0.0],
+                    [1.0, 2.0, 0.0],
+                    [2.0, 2.0, 0.0]
+                ]),
+                weights: Some(vec![2.0; 4]),
+            },
+        ]
+    );
+    // Order 3 with 4 points: 7 knots, 0 0 0, one interior knot at 1/2,
+    // 1 1 1; drawn over [knot 3, knot 5] = [0, 1].
+    let operations = elements("NON_UNIFORM_BSPLINE_CURVE NON_RATIONAL 3 0 0 0 1 0 0 1 1 0 0 1 0 ;");
+    assert_eq!(
+        operations,
+        vec![Operation::NonUniformBSplineCurve {
+            order: 3,
+            knots: vec![0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0],
+            control_points: points(&[
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [1.0, 1.0, 0.0],
+                [0.0, 1.0, 0.0]
+            ]),
+            weights: None,
+            parameter_range: [0.0, 1.0],
+        }]
+    );
+    assert_eq!(
+        error(
+            "NON_UNIFORM_BSPLINE_SURFACE NON_RATIONAL 2 2 2 2 0 0 0 1 0 0 0 1 0 1 1 0
+                TRIMLOOP { TRIMCURVE { NON_RATIONAL 2 0 0 1 1 } } ;"
+        ),
+        invalid(
+            "NON_UNIFORM_BSPLINE_SURFACE",
+            "TRIMLOOP cannot be carried: the protocol's NURBS surface has no trim curves",
+            2,
+            1
+        )
+    );
+    assert_eq!(
+        error("NON_UNIFORM_BSPLINE_CURVE NON_RATIONAL 3 0 0 0 1 0 0 KNOTS { 0 1 } ;"),
+        invalid(
+            "NON_UNIFORM_BSPLINE_CURVE",
+            "curve: order 3 with 2 control points (1 or more points, at least as many as the order)",
+            2,
+            1
+        )
+    );
+}
+
+#[test]
+fn annotation_text_and_the_text_attributes_set_both_text_and_annotation() {
+    let operations = elements(
+        "ANNOTATION_TEXT3 1 2 3 0.1 0.2 0 \"note\";
+         TEXT_FONT 3;
+         TEXT_PATH 3;
+         TEXT_ALIGN 2 3;
+         ANNO_TEXT_CHAR_HEIGHT 0.05;
+         ANNO_TEXT_CHAR_UP_VECTOR -1 0;
+         ANNO_TEXT_STYLE 2;",
+    );
+    assert_eq!(
+        operations,
+        vec![
+            Operation::AnnotationTextRelative3 {
+                reference: [1.0, 2.0, 3.0],
+                offset: [0.1, 0.2, 0.0],
+                text: "note".to_string(),
+            },
+            Operation::SetTextFont { font: 1 },
+            Operation::SetTextPath { path: TextPath::Up },
+            Operation::SetAnnotationTextPath { path: TextPath::Up },
+            Operation::SetTextAlignment {
+                horizontal: HorizontalAlignment::Centre,
+                vertical: VerticalAlignment::Half,
+            },
+            Operation::SetAnnotationTextAlignment {
+                horizontal: HorizontalAlignment::Centre,
+                vertical: VerticalAlignment::Half,
+            },
+            Operation::SetAnnotationTextCharacterHeight { height: 0.05 },
+            Operation::SetAnnotationTextCharacterUpVector { up: [-1.0, 0.0] },
+            Operation::SetAnnotationStyle { style: 2 },
+        ]
+    );
+    assert_eq!(
+        error("TEXT_PATH 0;"),
+        invalid(
+            "TEXT_PATH",
+            "text path 0 is not 1 (right), 2 (left), 3 (up) or 4 (down)",
+            2,
+            1
+        )
+    );
+}
+
+#[test]
+fn shading_lighting_and_faces_set_front_and_back() {
+    let operations = elements(
+        "INTERIOR_SHADING 1;
+         INTERIOR_SHADING 4;
+         INTERIOR_LIGHTING 0;
+         INTERIOR_LIGHTING 3;
+         SURFACE_PROPERTIES 0.25 0.5 0.75 1 0 0 8 0.25;
+         BACKFACE_PROPERTIES 1 0 0 0 0 1 0 1;
+         BACKFACE_PROCESSING 1 2;",
+    );
+    assert_eq!(
+        operations,
+        vec![
+            Operation::SetInteriorShadingMethod {
+                method: ShadingMethod::None
+            },
+            Operation::SetBackInteriorShadingMethod {
+                method: ShadingMethod::None
+            },
+            Operation::SetInteriorShadingMethod {
+                method: ShadingMethod::Colour
+            },
+            Operation::SetBackInteriorShadingMethod {
+                method: ShadingMethod::Colour
+            },
+            Operation::SetInteriorReflectanceEquation {
+                equation: ReflectanceEquation::NoReflectance
+            },
+            Operation::SetBackInteriorReflectanceEquation {
+                equation: ReflectanceEquation::NoReflectance
+            },
+            Operation::SetInteriorReflectanceEquation {
+                equation: ReflectanceEquation::AmbientDiffuse
+            },
+            Operation::SetBackInteriorReflectanceEquation {
+                equation: ReflectanceEquation::AmbientDiffuse
+            },
+            // Opacity 0.25: transmission 1 - 0.25 = 0.75.
+            Operation::SetReflectanceProperties {
+                properties: ReflectanceProperties {
+                    ambient: 0.25,
+                    diffuse: 0.5,
+                    specular: 0.75,
+                    specular_colour: GeneralColour::Rgb([1.0, 0.0, 0.0]),
+                    specular_exponent: 8.0,
+                    transparency: 0.75,
+                },
+            },
+            Operation::SetBackReflectanceProperties {
+                properties: ReflectanceProperties {
+                    ambient: 1.0,
+                    diffuse: 0.0,
+                    specular: 0.0,
+                    specular_colour: GeneralColour::Rgb([0.0, 0.0, 1.0]),
+                    specular_exponent: 0.0,
+                    transparency: 0.0,
+                },
+            },
+            Operation::SetFaceDistinguishingMode {
+                mode: DistinguishingMode::Yes
+            },
+            Operation::SetFaceCullingMode {
+                mode: CullingMode::FrontFaces
+            },
+        ]
+    );
+    assert_eq!(
+        error("INTERIOR_LIGHTING 5;"),
+        invalid(
+            "INTERIOR_LIGHTING",
+            "interior lighting 5 is not 0 or 1 (none), 2 (ambient), 3 (diffuse) or 4 (specular)",
+            2,
+            1
+        )
+    );
+    assert_eq!(
+        error("BACKFACE_PROCESSING 0 3;"),
+        invalid(
+            "BACKFACE_PROCESSING",
+            "culling 3 is not 0 (none), 1 (back faces) or 2 (front faces)",
+            2,
+            1
+        )
+    );
+}
+
+#[test]
+fn hlhsr_depth_cue_lights_views_and_approximation_map_their_ranges() {
+    let operations = elements(
+        "HLHS_REMOVAL HLHS_ENABLE;
+         HLHS_REMOVAL HLHS_DISABLE;
+         DEPTHCUE_INDEX 20;
+         DEPTHCUE_INDEX 21;
+         DEPTHCUE_INDEX -1;
+         LIGHT_STATE ACTIVATE_LIST { 2 9 } DEACTIVATE_LIST { 3 };
+         LIGHT_STATE ACTIVATE_LIST { } DEACTIVATE_LIST { };
+         ACTIVE_VIEW 0;
+         ACTIVE_VIEW 31;
+         ACTIVE_VIEW 32;
+         ACTIVE_VIEW -1;
+         CURVE_APPROXIMATION_CRITERIA 5 2.5;
+         SURFACE_APPROXIMATION_CRITERIA 2 4 8;
+         SURFACE_APPROXIMATION_CRITERIA 1 1 1;
+         TRIMCURVE_APPROXIMATION_CRITERIA 2 3;",
+    );
+    assert_eq!(
+        operations,
+        vec![
+            Operation::SetHlhsrIdentifier { id: 1 },
+            Operation::SetHlhsrIdentifier { id: 0 },
+            Operation::SetDepthCueIndex { index: 20 },
+            Operation::SetDepthCueIndex { index: 0 },
+            Operation::SetDepthCueIndex { index: 0 },
+            // Light 9 is outside 1 to 8: light 1, as DEFINE_LIGHT takes it.
+            Operation::SetLightSourceState {
+                activate: vec![2, 1],
+                deactivate: vec![3],
+            },
+            Operation::SetLightSourceState {
+                activate: vec![],
+                deactivate: vec![],
+            },
+            Operation::SetViewIndex { index: 0 },
+            Operation::SetViewIndex { index: 31 },
+            Operation::SetViewIndex { index: 1 },
+            Operation::SetViewIndex { index: 1 },
+            Operation::SetCurveApproximationCriteria {
+                kind: CurveApproximation::ChordalSizeDevice,
+                value: 2.5,
+            },
+            Operation::SetSurfaceApproximationCriteria {
+                kind: SurfaceApproximation::ConstantParametricBetweenKnots,
+                u: 4.0,
+                v: 8.0,
+            },
+            Operation::SetSurfaceApproximationCriteria {
+                kind: SurfaceApproximation::WorkstationDependent,
+                u: 1.0,
+                v: 1.0,
+            },
+        ]
+    );
+    assert_eq!(
+        error("LIGHT_STATE ACTIVATE_LIST { 2 } DEACTIVATE_LIST { 2 };"),
+        invalid(
+            "LIGHT_STATE",
+            "light 2 is both activated and deactivated",
+            2,
+            1
+        )
+    );
+    assert_eq!(
+        error("SURFACE_APPROXIMATION_CRITERIA 3 1 1;"),
+        invalid(
+            "SURFACE_APPROXIMATION_CRITERIA",
+            "approximation type 3 is not 1 (workstation dependent), 2 (constant parametric \
+             between knots) or 5 (chordal size in device coordinates)",
+            2,
+            1
+        )
+    );
+}
+
+#[test]
+fn every_objects_geometry_file_translates_but_the_pixel_map() {
+    let directory = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/gpc/objects");
+    let mut names: Vec<_> = match std::fs::read_dir(&directory) {
+        Ok(entries) => entries
+            .filter_map(|entry| entry.ok().map(|e| e.path()))
+            .filter(|path| path.extension().is_some_and(|e| e == "geo" || e == "bif"))
+            .collect(),
+        Err(error) => panic!("{}: {error}", directory.display()),
+    };
+    names.sort();
+    assert!(names.len() >= 17, "{names:?}");
+    for path in &names {
+        let source = match std::fs::read(path) {
+            Ok(source) => source,
+            Err(error) => panic!("{}: {error}", path.display()),
+        };
+        let file = match parse_geometry_file(path, &source) {
+            Ok((file, _)) => file,
+            Err(error) => panic!("{error}"),
+        };
+        let mut translator = Translator::new();
+        translator.define(path, &file);
+        let result: Result<Vec<_>, _> = file
+            .structures
+            .iter()
+            .map(|structure| translator.structure(path, structure))
+            .collect();
+        if path.ends_with("pix.geo") {
+            match result {
+                Err(TranslateError::Unsupported {
+                    entity: "PIXEL_MAP3",
+                    line,
+                    ..
+                }) => assert!(line > 1),
+                other => panic!("pix.geo: {other:?}"),
+            }
+        } else if let Err(error) = result {
+            panic!("{error}");
+        }
+    }
 }
