@@ -138,12 +138,7 @@ fn run_script(runtime: &Runtime, server: &Server, contents: &Contents, check: &m
             picture,
             trace,
         }) => {
-            check_errors(
-                &contents.script,
-                &outcomes,
-                &contents.expectations,
-                check,
-            );
+            check_errors(&contents.script, &outcomes, &contents.expectations, check);
             check_fetches(&outcomes, &contents.expectations, check);
             check_probes(
                 &picture,
@@ -420,4 +415,3 @@ fn check_probes(
         }
     }
 }
-

@@ -230,7 +230,10 @@ mod tests {
         assert_eq!(variants[1].1.verb, tests.join("a.v02"));
         assert_eq!(variants[1].1.probes[0].rgb, [3, 4, 5]);
         assert!(variants[0].1.first_of_grid && !variants[1].1.first_of_grid);
-        assert!(variants[0].1.description().contains("one (a.v01, probe set \"p\"). d"));
+        assert!(variants[0]
+            .1
+            .description()
+            .contains("one (a.v01, probe set \"p\"). d"));
 
         let filtered = load(&case, "grid", &tests, Some("v02")).unwrap();
         assert_eq!(filtered.len(), 1);
@@ -270,7 +273,10 @@ mod tests {
             ),
             (
                 "escaping_verb",
-                plb_json(r#"{"verb": "../grid/plb.json", "title": "t", "probes": "p"}"#, &set),
+                plb_json(
+                    r#"{"verb": "../grid/plb.json", "title": "t", "probes": "p"}"#,
+                    &set,
+                ),
                 "plain path",
             ),
             (

@@ -2,7 +2,10 @@
 //! GPC Picture Level Benchmark: verb files (`*.vrb`, `tests/*.vNN`) and the
 //! geometry files they read (`*.bif`, `*.geo`, `tests/*.dNN`), to the typed
 //! entities of [`ast`]; [`translate`] turns structures into the Phigs
-//! operations that build them. Running the test loops is not done here.
+//! operations that build them, [`workstation`] the workstation entities
+//! (views, lights, depth cue, colours) into workstation operations, and
+//! [`plb`] runs a verb file's test loops through a client, frame by frame,
+//! measuring them as the benchmark does ([`report`] writes the result).
 //!
 //! The contract:
 //!

@@ -77,6 +77,9 @@ pub struct PlbOptions {
     pub size: Option<(u32, u32)>,
     /// At most this many frames per test.
     pub frames_limit: Option<u64>,
+    /// Stop after this test loop (numbered from 1 over the run), leaving
+    /// its last frame shown and the rest of the file unread.
+    pub last_test: Option<usize>,
 }
 
 impl Default for PlbOptions {
@@ -85,6 +88,7 @@ impl Default for PlbOptions {
             workstation: 1,
             size: None,
             frames_limit: None,
+            last_test: None,
         }
     }
 }
@@ -260,7 +264,12 @@ pub async fn run_verb_file(
     for item in &loaded.verb.items {
         match item {
             VerbItem::Statement(statement) => runner.verb_statement(statement).await?,
-            VerbItem::Test(test) => runner.test(test, progress).await?,
+            VerbItem::Test(test) => {
+                runner.test(test, progress).await?;
+                if options.last_test == Some(runner.tests.len()) {
+                    break;
+                }
+            }
         }
     }
     Ok(PlbReport {

@@ -3,7 +3,7 @@
 //! [`Operation::OpenStructure`], one or more element operations per entity,
 //! and [`Operation::CloseStructure`] (BIF-NOTES.md section 3).
 //!
-//! What is translated:
+//! What this module translates itself:
 //!
 //! - primitives: `LINE`/`LINE3` (with `VERTEX_COLORS` a one-polyline
 //!   [`Operation::PolylineSet3Data`]), `MARKER`/`MARKER3`, `POLYGON`,
@@ -19,17 +19,24 @@
 //!   [`Translator::define`]; an unknown one is empty), `LABEL`;
 //! - the matrix table ([`MatrixTable`]: `IDENTITY3`, `TRANSLATE3`,
 //!   `SCALE3`, `ROTATE3`, `ROTATE_XYZ3`, `MATRIX3`, `CONCAT_MATRIX3`,
-//!   `PUSH_MATRIX3`, `POP_MATRIX3`), which produce no element, and
-//!   `APPLY_TO_LOCAL3`, `APPLY_TO_GLOBAL3`, `LOCAL_TRANSFORMATION3`,
-//!   `GLOBAL_TRANSFORMATION3`, which do.
+//!   `INVERT_MATRIX3`, `PUSH_MATRIX3`, `POP_MATRIX3`), which produce no
+//!   element, and `APPLY_TO_LOCAL3`, `APPLY_TO_GLOBAL3`,
+//!   `LOCAL_TRANSFORMATION3`, `GLOBAL_TRANSFORMATION3`, which do.
+//!
+//! Every other entity goes to `elements` (the PHIGS PLUS primitives,
+//! generated spheres and circles, NURBS, annotation text, shading,
+//! lighting, face, text, HLHSR, depth cue and view attributes; its module
+//! docs give its decisions); what it does not translate either (only
+//! `PIXEL_MAP3`) is [`TranslateError::Unsupported`]: nothing is silently
+//! dropped. The view and traversal-state matrix entities
+//! (`VIEW_ORIENTATION3`, `VIEW_MAPPING3`, `GET_MATRIX3`) need the
+//! workstation or the traversal and are run by the executor
+//! ([`super::plb`]).
 //!
 //! `APPLY_TO_*` take the table entry's value **when translated**. BIF reads
-//! it when the element is traversed; the two agree while the table does not
-//! change between translation and traversal (a test loop that changes it
-//! per frame must translate again).
-//!
-//! Every other entity is [`TranslateError::Unsupported`]: nothing is
-//! silently dropped.
+//! it when the element is traversed: [`Translator::compile`] records where
+//! they stand so that the executor can replace them as each frame's walk
+//! finds their values.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};

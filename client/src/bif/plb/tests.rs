@@ -258,17 +258,22 @@ fn frames_limit_and_invocation_ranges() {
             ("square.geo", SQUARE),
             (
                 "limit.vrb",
-                "READ_GEOMETRY_FILE \"square.geo\"; BEGIN_TEST 50; EXECUTE_STRUCTURE 1; END_TEST;",
+                "READ_GEOMETRY_FILE \"square.geo\";
+                 BEGIN_TEST 50; EXECUTE_STRUCTURE 1; END_TEST;
+                 BEGIN_TEST 2; EXECUTE_STRUCTURE 1; END_TEST;",
             ),
         ],
     );
     let options = PlbOptions {
         size: Some((64, 64)),
         frames_limit: Some(4),
+        last_test: Some(1),
         ..PlbOptions::default()
     };
     let (report, _client, _server, _runtime) = run(&files.path("limit.vrb"), options);
-    let test = &report.unwrap().tests[0];
+    let report = report.unwrap();
+    assert_eq!(report.tests.len(), 1, "the run stops after test 1");
+    let test = &report.tests[0];
     assert_eq!((test.frames_asked, test.frames), (50, 4));
 }
 

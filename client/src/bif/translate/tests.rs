@@ -1045,6 +1045,32 @@ fn nurbs_take_clamped_uniform_knots_and_homogeneous_rational_points() {
             },
         ]
     );
+    // `u_order v_order slow fast`: u order 3 along the 3 points of a row
+    // (knots 0 0 0 1 1 1), v order 2 along the 2 rows (0 0 1 1).
+    let operations = elements(
+        "NON_UNIFORM_BSPLINE_SURFACE NON_RATIONAL 3 2 2 3
+            0 0 0  1 0 0  2 0 0  0 1 0  1 1 0  2 1 0 ;",
+    );
+    assert_eq!(
+        operations,
+        vec![Operation::NonUniformBSplineSurface {
+            u_order: 3,
+            v_order: 2,
+            u_knots: vec![0.0, 0.0, 0.0, 1.0, 1.0, 1.0],
+            v_knots: vec![0.0, 0.0, 1.0, 1.0],
+            columns: 3,
+            rows: 2,
+            control_points: points(&[
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [2.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [1.0, 1.0, 0.0],
+                [2.0, 1.0, 0.0]
+            ]),
+            weights: None,
+        }]
+    );
     // Order 3 with 4 points: 7 knots, 0 0 0, one interior knot at 1/2,
     // 1 1 1; drawn over [knot 3, knot 5] = [0, 1].
     let operations = elements("NON_UNIFORM_BSPLINE_CURVE NON_RATIONAL 3 0 0 0 1 0 0 1 1 0 0 1 0 ;");
@@ -1335,6 +1361,41 @@ fn every_objects_geometry_file_translates_but_the_pixel_map() {
             }
         } else if let Err(error) = result {
             panic!("{error}");
+        }
+    }
+}
+
+#[test]
+fn every_tests_grid_geometry_file_translates() {
+    let directory = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/gpc/tests");
+    let mut names: Vec<_> = match std::fs::read_dir(&directory) {
+        Ok(entries) => entries
+            .filter_map(|entry| entry.ok().map(|e| e.path()))
+            .filter(|path| {
+                path.extension()
+                    .and_then(|e| e.to_str())
+                    .is_some_and(|e| e.starts_with('d') && e[1..].parse::<u32>().is_ok())
+            })
+            .collect(),
+        Err(error) => panic!("{}: {error}", directory.display()),
+    };
+    names.sort();
+    assert!(names.len() >= 36, "{names:?}");
+    for path in &names {
+        let source = match std::fs::read(path) {
+            Ok(source) => source,
+            Err(error) => panic!("{}: {error}", path.display()),
+        };
+        let file = match parse_geometry_file(path, &source) {
+            Ok((file, _)) => file,
+            Err(error) => panic!("{error}"),
+        };
+        let mut translator = Translator::new();
+        translator.define(path, &file);
+        for structure in &file.structures {
+            if let Err(error) = translator.structure(path, structure) {
+                panic!("{error}");
+            }
         }
     }
 }
