@@ -23,7 +23,7 @@
 //!   `inquire_traversal_trace`), written by hand.
 //!
 //! A directory may instead (or as well) hold `plb.json`, a GPC Picture
-//! Level Benchmark visual test grid (see [`plb`](crate::plb)): each of its
+//! Level Benchmark visual test grid (see `src/plb.rs`): each of its
 //! variants, a verb file of `client/tests/data/gpc/tests/`, is a case of
 //! its own named `<directory>/<verb file>`, run with the BIF executor on
 //! workstation 1 and checked with the variant's probe set (and, for wgpu,

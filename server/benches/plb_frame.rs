@@ -13,7 +13,7 @@
 //! structure store and workstation 1 (the tables, window, viewport, HLHSR
 //! mode and postings that make its picture) locally. Before timing it
 //! checks the rebuild: its CPU picture must be identical, byte for byte, to
-//! the picture the server shows. Per scene it prints the draw items,
+//! the picture the server shows, and not empty. Per scene it prints the draw items,
 //! triangles and vertex bytes of the frame, then times:
 //!
 //! - `traverse`: the posted structures to a draw list, with the execute
@@ -239,10 +239,16 @@ fn bench_scene(
         "{}: the rebuilt state draws another picture than the server's",
         scene.name
     );
+    let drawn = image
+        .pixels
+        .chunks_exact(4)
+        .filter(|pixel| *pixel != frame.background)
+        .count();
+    assert!(drawn > 0, "{}: the picture is empty", scene.name);
     let triangles = frame.vertices.len() / 3;
     let bytes = frame.vertices.len() * std::mem::size_of::<DeviceVertex>();
     eprintln!(
-        "{} ({} test {}): {} draw items, {triangles} triangles, {bytes} vertex bytes ({:.1} MiB) a frame",
+        "{} ({} test {}): {} draw items, {triangles} triangles, {bytes} vertex bytes ({:.1} MiB) a frame, {drawn} pixels drawn",
         scene.name,
         scene.file,
         scene.test,
