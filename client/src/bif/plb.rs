@@ -39,6 +39,11 @@
 //! When it returns, the workstation is still open and shows the last frame
 //! of the last test.
 //!
+//! An entity the translation does not support (`PIXEL_MAP3`) is not drawn
+//! and is named in [`PlbReport::notes`] with its position, as the
+//! reference's report lists unsupported features among its exceptions; an
+//! entity whose arguments are wrong stops the run with its position.
+//!
 //! Where this differs from the reference: a structure executed several
 //! times in one frame keeps the `APPLY_TO_*` values of its last traversal
 //! (PHIGS structures hold one value; the reference has the same limit), and
@@ -247,11 +252,13 @@ pub async fn run_verb_file(
     }
     client.sync().await?;
 
+    let mut translator = Translator::new();
+    translator.skip_unsupported();
     let mut runner = Runner {
         client,
         loaded: &loaded,
         options,
-        translator: Translator::new(),
+        translator,
         workstation,
         base: BaseState::default(),
         sent: HashMap::new(),
@@ -266,12 +273,14 @@ pub async fn run_verb_file(
             VerbItem::Statement(statement) => runner.verb_statement(statement).await?,
             VerbItem::Test(test) => {
                 runner.test(test, progress).await?;
+                runner.note_skipped();
                 if options.last_test == Some(runner.tests.len()) {
                     break;
                 }
             }
         }
     }
+    runner.note_skipped();
     Ok(PlbReport {
         file: path.to_path_buf(),
         width,
@@ -394,6 +403,16 @@ struct Runner<'a> {
 }
 
 impl Runner<'_> {
+    /// Notes each unsupported entity the translation skipped, once.
+    fn note_skipped(&mut self) {
+        for skipped in self.translator.take_skipped() {
+            let note = format!("{skipped}: not drawn");
+            if !self.notes.contains(&note) {
+                self.notes.push(note);
+            }
+        }
+    }
+
     async fn send(&mut self, op: Operation) -> Result<(), PlbError> {
         self.client.send(op).await?;
         Ok(())

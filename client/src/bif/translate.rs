@@ -248,6 +248,10 @@ pub struct Translator {
     /// Where the `APPLY_TO_*` elements of the structure being compiled
     /// stand in its operations.
     apply_positions: Vec<usize>,
+    /// Whether an unsupported entity is skipped (and kept in `skipped`)
+    /// rather than an error.
+    skip_unsupported: bool,
+    skipped: Vec<TranslateError>,
 }
 
 /// A structure translated for a server: its operations (open, elements,
@@ -475,6 +479,18 @@ impl Translator {
         self.statement(file, statement, out, 0)
     }
 
+    /// Makes unsupported entities skipped rather than errors, as the
+    /// reference's report counts them among its exceptions; each one
+    /// skipped is kept for [`Translator::take_skipped`].
+    pub fn skip_unsupported(&mut self) {
+        self.skip_unsupported = true;
+    }
+
+    /// The unsupported entities skipped since the last call.
+    pub fn take_skipped(&mut self) -> Vec<TranslateError> {
+        std::mem::take(&mut self.skipped)
+    }
+
     fn statement(
         &mut self,
         file: &Path,
@@ -482,309 +498,324 @@ impl Translator {
         out: &mut Vec<Operation>,
         depth: usize,
     ) -> Result<(), TranslateError> {
+        match self.translate_statement(file, statement, out, depth) {
+            Err(unsupported @ TranslateError::Unsupported { .. }) if self.skip_unsupported => {
+                self.skipped.push(unsupported);
+                Ok(())
+            }
+            result => result,
+        }
+    }
+
+    fn translate_statement(
+        &mut self,
+        file: &Path,
+        statement: &Statement,
+        out: &mut Vec<Operation>,
+        depth: usize,
+    ) -> Result<(), TranslateError> {
         let place = Place { file, statement };
-        let operation =
-            match &statement.entity {
-                // Structures.
-                Entity::ExecuteStructure(id) => Operation::ExecuteStructure {
-                    id: place.int(*id)?,
-                },
-                Entity::CallStructure(id) => {
-                    if depth >= MAX_CALL_DEPTH {
-                        return Err(place.invalid(format!(
-                            "calls nest more than {MAX_CALL_DEPTH} deep (a recursion?)"
-                        )));
-                    }
-                    let body = self.structures.get(id).cloned().unwrap_or_default();
-                    for (callee_file, callee) in body.iter() {
-                        self.statement(callee_file, callee, out, depth + 1)?;
-                    }
-                    return Ok(());
+        let operation = match &statement.entity {
+            // Structures.
+            Entity::ExecuteStructure(id) => Operation::ExecuteStructure {
+                id: place.int(*id)?,
+            },
+            Entity::CallStructure(id) => {
+                if depth >= MAX_CALL_DEPTH {
+                    return Err(place.invalid(format!(
+                        "calls nest more than {MAX_CALL_DEPTH} deep (a recursion?)"
+                    )));
                 }
-                Entity::Label(label) => Operation::Label {
-                    label: place.int(*label)?,
-                },
+                let body = self.structures.get(id).cloned().unwrap_or_default();
+                for (callee_file, callee) in body.iter() {
+                    self.statement(callee_file, callee, out, depth + 1)?;
+                }
+                return Ok(());
+            }
+            Entity::Label(label) => Operation::Label {
+                label: place.int(*label)?,
+            },
 
-                // Primitives.
-                Entity::Line(points) => Operation::Polyline3 {
-                    points: points2(points),
-                },
-                Entity::Line3(line) => {
-                    let colours = self.data_colours(
-                        place,
-                        line.data.vertex_colours.as_ref(),
-                        line.data.vertex_colour_indices.as_ref(),
-                    )?;
-                    match &colours {
-                        None => Operation::Polyline3 {
-                            points: points3(&line.points),
-                        },
-                        Some(colours) => Operation::PolylineSet3Data {
-                            polylines: vec![vertex_data(place, &line.points, Some(colours), None)?],
-                        },
-                    }
+            // Primitives.
+            Entity::Line(points) => Operation::Polyline3 {
+                points: points2(points),
+            },
+            Entity::Line3(line) => {
+                let colours = self.data_colours(
+                    place,
+                    line.data.vertex_colours.as_ref(),
+                    line.data.vertex_colour_indices.as_ref(),
+                )?;
+                match &colours {
+                    None => Operation::Polyline3 {
+                        points: points3(&line.points),
+                    },
+                    Some(colours) => Operation::PolylineSet3Data {
+                        polylines: vec![vertex_data(place, &line.points, Some(colours), None)?],
+                    },
                 }
-                Entity::Marker(points) => Operation::Polymarker3 {
-                    points: points2(points),
-                },
-                Entity::Marker3(points) => Operation::Polymarker3 {
-                    points: points3(points),
-                },
-                Entity::Polygon(points) => Operation::FillAreaSet3 {
-                    sets: vec![points2(points)],
-                },
-                Entity::FillAreaSet(contours) => Operation::FillAreaSet3 {
-                    sets: contours.iter().map(|contour| points2(contour)).collect(),
-                },
-                Entity::Polygon3(polygon) => {
-                    let data = &polygon.data;
-                    elements::no_edge_visibility(place, data.edge_visibility.is_some())?;
-                    let vertex_colours = self.data_colours(
+            }
+            Entity::Marker(points) => Operation::Polymarker3 {
+                points: points2(points),
+            },
+            Entity::Marker3(points) => Operation::Polymarker3 {
+                points: points3(points),
+            },
+            Entity::Polygon(points) => Operation::FillAreaSet3 {
+                sets: vec![points2(points)],
+            },
+            Entity::FillAreaSet(contours) => Operation::FillAreaSet3 {
+                sets: contours.iter().map(|contour| points2(contour)).collect(),
+            },
+            Entity::Polygon3(polygon) => {
+                let data = &polygon.data;
+                elements::no_edge_visibility(place, data.edge_visibility.is_some())?;
+                let vertex_colours = self.data_colours(
+                    place,
+                    data.vertex_colours.as_ref(),
+                    data.vertex_colour_indices.as_ref(),
+                )?;
+                let facet_colours = self.data_colours(
+                    place,
+                    data.facet_colours.as_ref(),
+                    data.facet_colour_indices.as_ref(),
+                )?;
+                Operation::FillAreaSet3Data {
+                    facet_colour: single_facet(place, "facet colours", facet_colours.as_ref())?,
+                    facet_normal: single_facet(
                         place,
-                        data.vertex_colours.as_ref(),
-                        data.vertex_colour_indices.as_ref(),
-                    )?;
-                    let facet_colours = self.data_colours(
+                        "facet normals",
+                        data.facet_normals.as_ref(),
+                    )?,
+                    boundaries: vec![vertex_data(
                         place,
-                        data.facet_colours.as_ref(),
-                        data.facet_colour_indices.as_ref(),
-                    )?;
-                    Operation::FillAreaSet3Data {
-                        facet_colour: single_facet(place, "facet colours", facet_colours.as_ref())?,
-                        facet_normal: single_facet(
+                        &polygon.points,
+                        vertex_colours.as_ref(),
+                        data.vertex_normals.as_ref(),
+                    )?],
+                }
+            }
+            Entity::FillAreaSet3(set) => {
+                let data = &set.data;
+                elements::no_edge_visibility(place, data.edge_visibility.is_some())?;
+                let vertex_colours = self.contour_colours(
+                    place,
+                    data.vertex_colours.as_ref(),
+                    data.vertex_colour_indices.as_ref(),
+                )?;
+                let facet_colour = match data.facet_colour_index {
+                    Some(index) => Some(self.indexed_colour(place, index)?),
+                    None => data.facet_colour,
+                };
+                let per_contour = |what: &str, groups: Option<&Vec<Vec<[f64; 3]>>>| match groups {
+                    Some(groups) if groups.len() != set.contours.len() => {
+                        Err(place.invalid(format!(
+                            "{} {what} groups for {} contours",
+                            groups.len(),
+                            set.contours.len()
+                        )))
+                    }
+                    _ => Ok(()),
+                };
+                per_contour("vertex colour", vertex_colours.as_ref())?;
+                per_contour("vertex normal", data.vertex_normals.as_ref())?;
+                let boundaries = set
+                    .contours
+                    .iter()
+                    .enumerate()
+                    .map(|(i, contour)| {
+                        vertex_data(
                             place,
-                            "facet normals",
-                            data.facet_normals.as_ref(),
-                        )?,
-                        boundaries: vec![vertex_data(
-                            place,
-                            &polygon.points,
-                            vertex_colours.as_ref(),
-                            data.vertex_normals.as_ref(),
-                        )?],
-                    }
+                            contour,
+                            vertex_colours.as_ref().and_then(|c| c.get(i)),
+                            data.vertex_normals.as_ref().and_then(|n| n.get(i)),
+                        )
+                    })
+                    .collect::<Result<_, _>>()?;
+                Operation::FillAreaSet3Data {
+                    facet_colour: facet_colour.as_ref().map(point3),
+                    facet_normal: data.facet_normal.as_ref().map(point3),
+                    boundaries,
                 }
-                Entity::FillAreaSet3(set) => {
-                    let data = &set.data;
-                    elements::no_edge_visibility(place, data.edge_visibility.is_some())?;
-                    let vertex_colours = self.contour_colours(
-                        place,
-                        data.vertex_colours.as_ref(),
-                        data.vertex_colour_indices.as_ref(),
-                    )?;
-                    let facet_colour = match data.facet_colour_index {
-                        Some(index) => Some(self.indexed_colour(place, index)?),
-                        None => data.facet_colour,
-                    };
-                    let per_contour =
-                        |what: &str, groups: Option<&Vec<Vec<[f64; 3]>>>| match groups {
-                            Some(groups) if groups.len() != set.contours.len() => Err(place
-                                .invalid(format!(
-                                    "{} {what} groups for {} contours",
-                                    groups.len(),
-                                    set.contours.len()
-                                ))),
-                            _ => Ok(()),
-                        };
-                    per_contour("vertex colour", vertex_colours.as_ref())?;
-                    per_contour("vertex normal", data.vertex_normals.as_ref())?;
-                    let boundaries = set
-                        .contours
-                        .iter()
-                        .enumerate()
-                        .map(|(i, contour)| {
-                            vertex_data(
-                                place,
-                                contour,
-                                vertex_colours.as_ref().and_then(|c| c.get(i)),
-                                data.vertex_normals.as_ref().and_then(|n| n.get(i)),
-                            )
-                        })
-                        .collect::<Result<_, _>>()?;
-                    Operation::FillAreaSet3Data {
-                        facet_colour: facet_colour.as_ref().map(point3),
-                        facet_normal: data.facet_normal.as_ref().map(point3),
-                        boundaries,
-                    }
-                }
-                Entity::Text(text) => Operation::Text {
-                    origin: [text.position[0] as f32, text.position[1] as f32],
+            }
+            Entity::Text(text) => Operation::Text {
+                origin: [text.position[0] as f32, text.position[1] as f32],
+                text: text.text.clone(),
+            },
+            Entity::Text3(text) => {
+                let [base, up] = text.direction.unwrap_or([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+                Operation::Text3 {
+                    origin: point3(&text.position),
+                    vectors: [point3(&base), point3(&up)],
                     text: text.text.clone(),
-                },
-                Entity::Text3(text) => {
-                    let [base, up] = text.direction.unwrap_or([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
-                    Operation::Text3 {
-                        origin: point3(&text.position),
-                        vectors: [point3(&base), point3(&up)],
-                        text: text.text.clone(),
-                    }
                 }
+            }
 
-                // Colours.
-                Entity::LineColour(c) => Operation::SetPolylineColour { colour: rgb(c) },
-                Entity::LineColourIndex(i) => Operation::SetPolylineColourIndex {
-                    index: place.shifted(*i)?,
-                },
-                Entity::MarkerColour(c) => Operation::SetPolymarkerColour { colour: rgb(c) },
-                Entity::MarkerColourIndex(i) => Operation::SetPolymarkerColourIndex {
-                    index: place.shifted(*i)?,
-                },
-                Entity::InteriorColour(c) => Operation::SetInteriorColour { colour: rgb(c) },
-                Entity::InteriorColourIndex(i) => Operation::SetInteriorColourIndex {
-                    index: place.shifted(*i)?,
-                },
-                Entity::BackfaceInteriorColour(c) => {
-                    Operation::SetBackInteriorColour { colour: rgb(c) }
-                }
-                Entity::BackfaceInteriorColourIndex(i) => Operation::SetBackInteriorColour {
-                    colour: GeneralColour::Indirect(place.shifted(*i)?),
-                },
-                Entity::EdgeColour(c) => Operation::SetEdgeColour { colour: rgb(c) },
-                Entity::EdgeColourIndex(i) => Operation::SetEdgeColourIndex {
-                    index: place.shifted(*i)?,
-                },
-                Entity::TextColour(c) => Operation::SetTextColour { colour: rgb(c) },
-                Entity::TextColourIndex(i) => Operation::SetTextColourIndex {
-                    index: place.shifted(*i)?,
-                },
+            // Colours.
+            Entity::LineColour(c) => Operation::SetPolylineColour { colour: rgb(c) },
+            Entity::LineColourIndex(i) => Operation::SetPolylineColourIndex {
+                index: place.shifted(*i)?,
+            },
+            Entity::MarkerColour(c) => Operation::SetPolymarkerColour { colour: rgb(c) },
+            Entity::MarkerColourIndex(i) => Operation::SetPolymarkerColourIndex {
+                index: place.shifted(*i)?,
+            },
+            Entity::InteriorColour(c) => Operation::SetInteriorColour { colour: rgb(c) },
+            Entity::InteriorColourIndex(i) => Operation::SetInteriorColourIndex {
+                index: place.shifted(*i)?,
+            },
+            Entity::BackfaceInteriorColour(c) => {
+                Operation::SetBackInteriorColour { colour: rgb(c) }
+            }
+            Entity::BackfaceInteriorColourIndex(i) => Operation::SetBackInteriorColour {
+                colour: GeneralColour::Indirect(place.shifted(*i)?),
+            },
+            Entity::EdgeColour(c) => Operation::SetEdgeColour { colour: rgb(c) },
+            Entity::EdgeColourIndex(i) => Operation::SetEdgeColourIndex {
+                index: place.shifted(*i)?,
+            },
+            Entity::TextColour(c) => Operation::SetTextColour { colour: rgb(c) },
+            Entity::TextColourIndex(i) => Operation::SetTextColourIndex {
+                index: place.shifted(*i)?,
+            },
 
-                // Styles and sizes.
-                Entity::LineType(t) => Operation::SetLinetype {
-                    linetype: place.shifted(*t)?,
+            // Styles and sizes.
+            Entity::LineType(t) => Operation::SetLinetype {
+                linetype: place.shifted(*t)?,
+            },
+            Entity::LineWidth(w) => Operation::SetLinewidthScaleFactor { scale: *w as f32 },
+            Entity::LineShading(s) => Operation::SetPolylineShadingMethod {
+                method: match s {
+                    0 => PolylineShadingMethod::None,
+                    1 => PolylineShadingMethod::Colour,
+                    _ => return Err(place.invalid(format!("line shading {s} is not 0 or 1"))),
                 },
-                Entity::LineWidth(w) => Operation::SetLinewidthScaleFactor { scale: *w as f32 },
-                Entity::LineShading(s) => Operation::SetPolylineShadingMethod {
-                    method: match s {
-                        0 => PolylineShadingMethod::None,
-                        1 => PolylineShadingMethod::Colour,
-                        _ => return Err(place.invalid(format!("line shading {s} is not 0 or 1"))),
-                    },
-                },
-                Entity::MarkerType(t) => Operation::SetMarkerType {
-                    marker_type: place.shifted(*t)?,
-                },
-                Entity::MarkerSize(s) => Operation::SetMarkerSizeScaleFactor { scale: *s as f32 },
-                Entity::InteriorStyle(style) => {
-                    out.push(Operation::SetInteriorStyle {
-                        style: interior_style(*style),
-                    });
-                    Operation::SetBackInteriorStyle {
-                        style: interior_style(*style),
-                    }
+            },
+            Entity::MarkerType(t) => Operation::SetMarkerType {
+                marker_type: place.shifted(*t)?,
+            },
+            Entity::MarkerSize(s) => Operation::SetMarkerSizeScaleFactor { scale: *s as f32 },
+            Entity::InteriorStyle(style) => {
+                out.push(Operation::SetInteriorStyle {
+                    style: interior_style(*style),
+                });
+                Operation::SetBackInteriorStyle {
+                    style: interior_style(*style),
                 }
-                Entity::InteriorPatternIndex(i) => Operation::SetInteriorStyleIndex {
-                    index: place.int(*i)?,
+            }
+            Entity::InteriorPatternIndex(i) => Operation::SetInteriorStyleIndex {
+                index: place.int(*i)?,
+            },
+            Entity::EdgeFlag(on) => Operation::SetEdgeFlag {
+                flag: if *on { EdgeFlag::On } else { EdgeFlag::Off },
+            },
+            Entity::EdgeType(t) => Operation::SetEdgetype {
+                edgetype: place.shifted(*t)?,
+            },
+            Entity::EdgeWidth(w) => Operation::SetEdgewidthScaleFactor { scale: *w as f32 },
+            Entity::TextPrecision(p) => Operation::SetTextPrecision {
+                precision: match p {
+                    ast::TextPrecision::String => TextPrecision::String,
+                    ast::TextPrecision::Char => TextPrecision::Char,
+                    ast::TextPrecision::Stroke => TextPrecision::Stroke,
                 },
-                Entity::EdgeFlag(on) => Operation::SetEdgeFlag {
-                    flag: if *on { EdgeFlag::On } else { EdgeFlag::Off },
-                },
-                Entity::EdgeType(t) => Operation::SetEdgetype {
-                    edgetype: place.shifted(*t)?,
-                },
-                Entity::EdgeWidth(w) => Operation::SetEdgewidthScaleFactor { scale: *w as f32 },
-                Entity::TextPrecision(p) => Operation::SetTextPrecision {
-                    precision: match p {
-                        ast::TextPrecision::String => TextPrecision::String,
-                        ast::TextPrecision::Char => TextPrecision::Char,
-                        ast::TextPrecision::Stroke => TextPrecision::Stroke,
-                    },
-                },
-                Entity::CharHeight(h) => Operation::SetCharacterHeight { height: *h as f32 },
-                Entity::CharExpansion(f) => {
-                    Operation::SetCharacterExpansionFactor { factor: *f as f32 }
-                }
-                Entity::CharSpacing(s) => Operation::SetCharacterSpacing { spacing: *s as f32 },
-                Entity::CharUpVector(up) => Operation::SetCharacterUpVector {
-                    up: [up[0] as f32, up[1] as f32],
-                },
+            },
+            Entity::CharHeight(h) => Operation::SetCharacterHeight { height: *h as f32 },
+            Entity::CharExpansion(f) => {
+                Operation::SetCharacterExpansionFactor { factor: *f as f32 }
+            }
+            Entity::CharSpacing(s) => Operation::SetCharacterSpacing { spacing: *s as f32 },
+            Entity::CharUpVector(up) => Operation::SetCharacterUpVector {
+                up: [up[0] as f32, up[1] as f32],
+            },
 
-                // The matrix table: no element.
-                Entity::Identity3(m) => {
-                    self.set_matrix(place, *m, |_| IDENTITY)?;
-                    return Ok(());
+            // The matrix table: no element.
+            Entity::Identity3(m) => {
+                self.set_matrix(place, *m, |_| IDENTITY)?;
+                return Ok(());
+            }
+            Entity::Translate3(op) => {
+                self.compose_into(place, op.matrix, &translation(op.operand), op.composition)?;
+                return Ok(());
+            }
+            Entity::Scale3(op) => {
+                self.compose_into(place, op.matrix, &scaling(op.operand), op.composition)?;
+                return Ok(());
+            }
+            Entity::Rotate3(op) => {
+                let x = rotation(op.operand.degrees, op.operand.axis);
+                self.compose_into(place, op.matrix, &x, op.composition)?;
+                return Ok(());
+            }
+            Entity::RotateXyz3(op) => {
+                self.compose_into(place, op.matrix, &rotation_xyz(op.operand), op.composition)?;
+                return Ok(());
+            }
+            Entity::Matrix3(op) => {
+                self.compose_into(place, op.matrix, &op.operand, op.composition)?;
+                return Ok(());
+            }
+            Entity::ConcatMatrix3(concat) => {
+                let x = place.matrix(&self.matrices, concat.operand)?;
+                self.compose_into(place, concat.target, &x, concat.composition)?;
+                return Ok(());
+            }
+            Entity::PushMatrix3 => {
+                if self.matrices.stack.len() >= MATRIX_STACK_DEPTH {
+                    return Err(place.invalid(format!(
+                        "the matrix stack holds {MATRIX_STACK_DEPTH} already"
+                    )));
                 }
-                Entity::Translate3(op) => {
-                    self.compose_into(place, op.matrix, &translation(op.operand), op.composition)?;
-                    return Ok(());
-                }
-                Entity::Scale3(op) => {
-                    self.compose_into(place, op.matrix, &scaling(op.operand), op.composition)?;
-                    return Ok(());
-                }
-                Entity::Rotate3(op) => {
-                    let x = rotation(op.operand.degrees, op.operand.axis);
-                    self.compose_into(place, op.matrix, &x, op.composition)?;
-                    return Ok(());
-                }
-                Entity::RotateXyz3(op) => {
-                    self.compose_into(place, op.matrix, &rotation_xyz(op.operand), op.composition)?;
-                    return Ok(());
-                }
-                Entity::Matrix3(op) => {
-                    self.compose_into(place, op.matrix, &op.operand, op.composition)?;
-                    return Ok(());
-                }
-                Entity::ConcatMatrix3(concat) => {
-                    let x = place.matrix(&self.matrices, concat.operand)?;
-                    self.compose_into(place, concat.target, &x, concat.composition)?;
-                    return Ok(());
-                }
-                Entity::PushMatrix3 => {
-                    if self.matrices.stack.len() >= MATRIX_STACK_DEPTH {
-                        return Err(place.invalid(format!(
-                            "the matrix stack holds {MATRIX_STACK_DEPTH} already"
-                        )));
-                    }
-                    let top = self.matrices.entries[0];
-                    self.matrices.stack.push(top);
-                    return Ok(());
-                }
-                Entity::PopMatrix3 => {
-                    let top = self
-                        .matrices
-                        .stack
-                        .pop()
-                        .ok_or_else(|| place.invalid("the matrix stack is empty"))?;
-                    self.matrices.entries[0] = top;
-                    return Ok(());
-                }
+                let top = self.matrices.entries[0];
+                self.matrices.stack.push(top);
+                return Ok(());
+            }
+            Entity::PopMatrix3 => {
+                let top = self
+                    .matrices
+                    .stack
+                    .pop()
+                    .ok_or_else(|| place.invalid("the matrix stack is empty"))?;
+                self.matrices.entries[0] = top;
+                return Ok(());
+            }
 
-                // Modelling transformations.
-                Entity::ApplyToLocal3 {
-                    matrix,
-                    composition: c,
-                } => {
-                    self.apply_positions.push(out.len());
-                    Operation::SetLocalTransformation3 {
-                        matrix: to_matrix4(&place.matrix(&self.matrices, *matrix)?),
-                        composition: composition(*c),
-                    }
-                }
-                Entity::ApplyToGlobal3(matrix) => {
-                    self.apply_positions.push(out.len());
-                    Operation::SetGlobalTransformation3 {
-                        matrix: to_matrix4(&place.matrix(&self.matrices, *matrix)?),
-                    }
-                }
-                Entity::InvertMatrix3(m) => {
-                    let inverse = invert(&place.matrix(&self.matrices, *m)?)
-                        .ok_or_else(|| place.invalid(format!("matrix {m} is singular")))?;
-                    self.set_matrix(place, *m, |_| inverse)?;
-                    return Ok(());
-                }
-                Entity::LocalTransformation3 {
-                    matrix,
-                    composition: c,
-                } => Operation::SetLocalTransformation3 {
-                    matrix: to_matrix4(matrix),
+            // Modelling transformations.
+            Entity::ApplyToLocal3 {
+                matrix,
+                composition: c,
+            } => {
+                self.apply_positions.push(out.len());
+                Operation::SetLocalTransformation3 {
+                    matrix: to_matrix4(&place.matrix(&self.matrices, *matrix)?),
                     composition: composition(*c),
-                },
-                Entity::GlobalTransformation3(matrix) => Operation::SetGlobalTransformation3 {
-                    matrix: to_matrix4(matrix),
-                },
+                }
+            }
+            Entity::ApplyToGlobal3(matrix) => {
+                self.apply_positions.push(out.len());
+                Operation::SetGlobalTransformation3 {
+                    matrix: to_matrix4(&place.matrix(&self.matrices, *matrix)?),
+                }
+            }
+            Entity::InvertMatrix3(m) => {
+                let inverse = invert(&place.matrix(&self.matrices, *m)?)
+                    .ok_or_else(|| place.invalid(format!("matrix {m} is singular")))?;
+                self.set_matrix(place, *m, |_| inverse)?;
+                return Ok(());
+            }
+            Entity::LocalTransformation3 {
+                matrix,
+                composition: c,
+            } => Operation::SetLocalTransformation3 {
+                matrix: to_matrix4(matrix),
+                composition: composition(*c),
+            },
+            Entity::GlobalTransformation3(matrix) => Operation::SetGlobalTransformation3 {
+                matrix: to_matrix4(matrix),
+            },
 
-                _ => return self.element(place, out),
-            };
+            _ => return self.element(place, out),
+        };
         out.push(operation);
         Ok(())
     }

@@ -297,3 +297,25 @@ fn errors_name_the_entity_and_its_place() {
         run(&files.path("missing.vrb"), PlbOptions::default());
     assert!(matches!(result, Err(PlbError::Read(_))), "{result:?}");
 }
+
+#[test]
+fn unsupported_entities_are_not_drawn_and_named_in_the_notes() {
+    // objects/simple.vrb reads pix.geo, whose structure starts with a
+    // PIXEL_MAP3 (line 2, column 1), which Phigs does not translate.
+    let verb = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/gpc/objects/simple.vrb");
+    let options = PlbOptions {
+        size: Some((90, 72)),
+        frames_limit: Some(1),
+        ..PlbOptions::default()
+    };
+    let (report, _client, _server, _runtime) = run(&verb, options);
+    let report = report.unwrap();
+    assert!(!report.tests.is_empty());
+    let skipped: Vec<&String> = report
+        .notes
+        .iter()
+        .filter(|note| note.contains("PIXEL_MAP3"))
+        .collect();
+    assert_eq!(skipped.len(), 1, "{:?}", report.notes);
+    assert!(skipped[0].contains("pix.geo:2:1"), "{}", skipped[0]);
+}
