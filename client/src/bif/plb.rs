@@ -303,9 +303,17 @@ struct Sent {
 #[derive(Default)]
 struct BaseState {
     /// One slot per attribute entity kind, in the order first set.
-    slots: Vec<(Discriminant<Entity>, bool, Vec<Operation>)>,
+    slots: Vec<Slot>,
     global: Option<Rows>,
     local: Option<Rows>,
+}
+
+/// One attribute of the base state: the elements its last setting made.
+struct Slot {
+    kind: Discriminant<Entity>,
+    /// A colour by index, replayed before the direct colours.
+    indexed: bool,
+    operations: Vec<Operation>,
 }
 
 impl BaseState {
@@ -320,9 +328,13 @@ impl BaseState {
                 | Entity::EdgeColourIndex(_)
                 | Entity::TextColourIndex(_)
         );
-        match self.slots.iter_mut().find(|(k, _, _)| *k == kind) {
-            Some(slot) => slot.2 = operations,
-            None => self.slots.push((kind, indexed, operations)),
+        match self.slots.iter_mut().find(|slot| slot.kind == kind) {
+            Some(slot) => slot.operations = operations,
+            None => self.slots.push(Slot {
+                kind,
+                indexed,
+                operations,
+            }),
         }
     }
 
@@ -341,10 +353,12 @@ impl BaseState {
             });
         }
         for indexed_pass in [true, false] {
-            for (_, indexed, operations) in &self.slots {
-                if *indexed == indexed_pass {
-                    out.extend(operations.iter().cloned());
-                }
+            for slot in self
+                .slots
+                .iter()
+                .filter(|slot| slot.indexed == indexed_pass)
+            {
+                out.extend(slot.operations.iter().cloned());
             }
         }
         out
@@ -444,9 +458,19 @@ impl Runner<'_> {
             }
             Entity::ClearGeometry => {
                 self.translator.clear_structures();
-                self.sent.clear();
-                self.test_elements = None;
-                self.send(Operation::DeleteAllStructures).await
+                let mut sent: Vec<i32> = self
+                    .sent
+                    .drain()
+                    .map(|(_, sent)| sent.compiled.structure)
+                    .collect();
+                if self.test_elements.take().is_some() {
+                    sent.push(TEST_STRUCTURE);
+                }
+                sent.sort_unstable();
+                for id in sent {
+                    self.send(Operation::DeleteStructure { id }).await?;
+                }
+                Ok(())
             }
             Entity::SpecifyReportFile(name) => {
                 self.notes.push(format!(
@@ -486,9 +510,9 @@ impl Runner<'_> {
         match entity {
             Entity::ExecuteStructure(id) | Entity::CallStructure(id) => {
                 let mut walk = self.new_walk(1, 1);
-                self.walk_structure(&mut walk, *id, Target::Discard, 0, true)
-                    .await?;
-                Ok(())
+                let inline = matches!(entity, Entity::CallStructure(_));
+                self.walk_structure(&mut walk, file, statement, *id, Target::Discard, 0, inline)
+                    .await
             }
             Entity::ApplyToGlobal3(m) => {
                 self.base.global = Some(self.matrix(file, statement, *m)?);
@@ -613,17 +637,27 @@ impl Runner<'_> {
         Ok(true)
     }
 
-    /// Walks the statements of structure `id` for `target`: in the
-    /// caller's place when `inline` (`CALL_STRUCTURE`), else as an
-    /// `EXECUTE_STRUCTURE` of it.
+    /// Walks the statements of structure `id`, which `statement` (in
+    /// `file`) refers to, for `target`: in the caller's place when `inline`
+    /// (`CALL_STRUCTURE`), else as an `EXECUTE_STRUCTURE` of it.
+    #[allow(clippy::too_many_arguments)]
     async fn walk_structure(
         &mut self,
         walk: &mut Walk,
+        file: &Path,
+        statement: &Statement,
         id: i64,
         target: Target,
         depth: usize,
         inline: bool,
     ) -> Result<(), PlbError> {
+        if depth >= MAX_WALK_DEPTH {
+            return Err(entity_error(
+                file,
+                statement,
+                format!("structures nest more than {MAX_WALK_DEPTH} deep (a recursion?)"),
+            ));
+        }
         let body = self.translator.body(id).unwrap_or_default();
         if inline {
             return Box::pin(self.walk_statements(walk, &body, target, depth + 1)).await;
@@ -653,26 +687,6 @@ impl Runner<'_> {
         target: Target,
         depth: usize,
     ) -> Result<(), PlbError> {
-        if depth > MAX_WALK_DEPTH {
-            let (file, statement) = body.first().map_or_else(
-                || (self.loaded.path.clone(), None),
-                |(f, s)| (f.clone(), Some(s)),
-            );
-            return Err(match statement {
-                Some(statement) => entity_error(
-                    &file,
-                    statement,
-                    format!("structures nest more than {MAX_WALK_DEPTH} deep (a recursion?)"),
-                ),
-                None => PlbError::Entity {
-                    entity: "EXECUTE_STRUCTURE",
-                    reason: format!("structures nest more than {MAX_WALK_DEPTH} deep"),
-                    file,
-                    line: 0,
-                    column: 0,
-                },
-            });
-        }
         for (file, statement) in body {
             self.walk_statement(walk, file, statement, target, depth)
                 .await?;
@@ -693,7 +707,10 @@ impl Runner<'_> {
                 self.execute(walk, file, statement, *id, target, depth)
                     .await
             }
-            Entity::CallStructure(id) => self.walk_structure(walk, *id, target, depth, true).await,
+            Entity::CallStructure(id) => {
+                self.walk_structure(walk, file, statement, *id, target, depth, true)
+                    .await
+            }
             Entity::InvokeAtFrame(invocations) => {
                 for invocation in invocations {
                     if !active(invocation, walk.frame, walk.last_frame) {
@@ -705,8 +722,16 @@ impl Runner<'_> {
                                 .await?
                         }
                         InvokeStyle::Call => {
-                            self.walk_structure(walk, invocation.structure, target, depth, true)
-                                .await?
+                            self.walk_structure(
+                                walk,
+                                file,
+                                statement,
+                                invocation.structure,
+                                target,
+                                depth,
+                                true,
+                            )
+                            .await?
                         }
                     }
                 }
@@ -761,7 +786,8 @@ impl Runner<'_> {
             walk.test_elements
                 .push(Operation::ExecuteStructure { id: id32 });
         }
-        self.walk_structure(walk, id, target, depth, false).await
+        self.walk_structure(walk, file, statement, id, target, depth, false)
+            .await
     }
 
     fn track_modelling(
@@ -801,9 +827,9 @@ impl Runner<'_> {
             .iter()
             .filter_map(|&at| compiled.operations.get(at).cloned())
             .collect();
-        if let Some(Operation::OpenStructure { id: id32 }) = compiled.operations.first() {
-            self.send(Operation::EmptyStructure { id: *id32 }).await?;
-        }
+        let structure = compiled.structure;
+        self.send(Operation::EmptyStructure { id: structure })
+            .await?;
         for op in &compiled.operations {
             self.client.send(op.clone()).await?;
         }
@@ -1002,11 +1028,8 @@ impl Runner<'_> {
                 .map(|((value, &at), _)| (at, value.clone()))
                 .collect();
             sent.values = values;
-            let id32 = match sent.compiled.operations.first() {
-                Some(Operation::OpenStructure { id }) => *id,
-                _ => continue,
-            };
-            self.replace_elements(id32, changed).await?;
+            let structure = sent.compiled.structure;
+            self.replace_elements(structure, changed).await?;
         }
         Ok(())
     }

@@ -261,6 +261,8 @@ pub struct Translator {
 /// order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Compiled {
+    /// The structure's identifier on the server.
+    pub structure: i32,
     /// `OpenStructure`, the elements, `CloseStructure`.
     pub operations: Vec<Operation>,
     /// Indices into `operations` of the `APPLY_TO_*` elements.
@@ -441,6 +443,7 @@ impl Translator {
         translated?;
         operations.push(Operation::CloseStructure);
         Ok(Compiled {
+            structure: structure_id,
             operations,
             apply_positions: std::mem::take(&mut self.apply_positions),
         })

@@ -319,3 +319,56 @@ fn unsupported_entities_are_not_drawn_and_named_in_the_notes() {
     assert_eq!(skipped.len(), 1, "{:?}", report.notes);
     assert!(skipped[0].contains("pix.geo:2:1"), "{}", skipped[0]);
 }
+
+#[test]
+fn clear_geometry_deletes_the_structures_of_the_run_only() {
+    let files = Files::new(
+        "clear",
+        &[
+            ("square.geo", SQUARE),
+            (
+                "clear.vrb",
+                "READ_GEOMETRY_FILE \"square.geo\";
+                 BEGIN_TEST 1; EXECUTE_STRUCTURE 1; END_TEST;
+                 CLEAR_GEOMETRY;",
+            ),
+        ],
+    );
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let identifiers = runtime.block_on(async {
+        let server = Server::start(ServerConfig {
+            backend: BackendChoice::Cpu,
+            ..ServerConfig::default()
+        })
+        .unwrap();
+        let connect = || Client::over_stream(server.connect_in_process(), ClientOptions::default());
+        let mut other = connect().await.unwrap();
+        other
+            .send(Operation::OpenStructure { id: 500 })
+            .await
+            .unwrap();
+        other.send(Operation::CloseStructure).await.unwrap();
+        other.sync().await.unwrap();
+        let mut client = connect().await.unwrap();
+        run_verb_file(
+            &mut client,
+            &files.path("clear.vrb"),
+            &PlbOptions::default(),
+            &mut |_| {},
+        )
+        .await
+        .unwrap();
+        match client
+            .request(Operation::InquireStructureIdentifiers)
+            .await
+            .unwrap()
+        {
+            Reply::StructureIdentifiers { ids } => ids,
+            other => panic!("{other:?}"),
+        }
+    });
+    assert_eq!(identifiers, [500], "another client's structure stays");
+}
