@@ -8,7 +8,9 @@
 //!
 //! - verb entities change the workstation's tables (views, lights, depth
 //!   cue, colours, background: [`Workstation`]) or the structures known
-//!   (`READ_GEOMETRY_FILE`, `CLEAR_GEOMETRY`); `SLEEP`, `PAUSE` and
+//!   (`READ_GEOMETRY_FILE`; `CLEAR_GEOMETRY`, which deletes the structures
+//!   this run sent and no other, the server's store being shared by its
+//!   clients); `SLEEP`, `PAUSE` and
 //!   `SPECIFY_REPORT_FILE` are skipped (the report is [`PlbReport`]);
 //! - matrix entities change the matrix table at once; attribute entities,
 //!   `APPLY_TO_*` and the modelling transformations set the *base state*
