@@ -238,6 +238,29 @@ pub struct SurfacePoint {
     pub colour: Option<[f32; 3]>,
 }
 
+/// How one facet is lit: the side drawn and its geometric normal as lit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FacetLight<'a> {
+    side: &'a FaceAttributes,
+    reversed: bool,
+    centroid: Vec3,
+    /// Unit, reversed with the side.
+    geometric: Vec3,
+}
+
+impl FacetLight<'_> {
+    /// The attributes of the side drawn.
+    pub fn side(&self) -> &FaceAttributes {
+        self.side
+    }
+
+    /// Whether the facet is a distinguished back face, lit with its
+    /// normals reversed.
+    pub fn reversed(&self) -> bool {
+        self.reversed
+    }
+}
+
 /// Shades the facets of one draw item: built once per item from the draw
 /// list's viewing (light table, depth cue table, view) and the item's
 /// surface attributes.
@@ -363,37 +386,59 @@ impl Shader {
         if points.is_empty() {
             return Some(Vec::new());
         }
-        let count = points.len() as f32;
-        let centroid = points.iter().map(|p| p.world).sum::<Vec3>() / count;
+        let centroid = points.iter().map(|p| p.world).sum::<Vec3>() / points.len() as f32;
+        let light = self.light_facet(centroid, geometric_normal)?;
+        match light.side.shading {
+            ShadingMethod::None => Some(vec![self.shade_flat(&light, points); points.len()]),
+            ShadingMethod::Colour => Some(
+                points
+                    .iter()
+                    .map(|p| self.shade_vertex(&light, p))
+                    .collect(),
+            ),
+        }
+    }
+
+    /// How a facet with its vertices' mean at `centroid` and geometric
+    /// normal `geometric_normal` (world coordinates) is lit, or `None` when
+    /// it is culled. [`Shader::shade_facet`] is this with
+    /// [`Shader::shade_flat`] or [`Shader::shade_vertex`].
+    pub fn light_facet(&self, centroid: Vec3, geometric_normal: Vec3) -> Option<FacetLight<'_>> {
         let facing = self.facing(centroid, geometric_normal);
         if self.culls(facing) {
             return None;
         }
         let (side, reversed) = self.side(facing);
         let sign = if reversed { -1.0 } else { 1.0 };
-        let geometric = geometric_normal.normalize_or_zero() * sign;
-        let colour_of = |p: &SurfacePoint| p.colour.unwrap_or(side.colour);
-        match side.shading {
-            ShadingMethod::None => {
-                let sum = points
-                    .iter()
-                    .fold(Vec3::ZERO, |sum, p| sum + Vec3::from_array(colour_of(p)));
-                let colour = (sum / count).to_array();
-                let shaded = self.reflect(side, centroid, geometric, colour);
-                Some(vec![shaded; points.len()])
-            }
-            ShadingMethod::Colour => Some(
-                points
-                    .iter()
-                    .map(|p| {
-                        let normal = p
-                            .normal
-                            .map_or(geometric, |n| n.normalize_or(geometric) * sign);
-                        self.reflect(side, p.world, normal, colour_of(p))
-                    })
-                    .collect(),
-            ),
-        }
+        Some(FacetLight {
+            side,
+            reversed,
+            centroid,
+            geometric: geometric_normal.normalize_or_zero() * sign,
+        })
+    }
+
+    /// The one colour of a flat shaded facet lit as `light` says, whose
+    /// vertices are `points`: the reflectance at its centroid with the mean
+    /// of their colours.
+    pub fn shade_flat(&self, light: &FacetLight, points: &[SurfacePoint]) -> [f32; 3] {
+        let sum = points.iter().fold(Vec3::ZERO, |sum, p| {
+            sum + Vec3::from_array(p.colour.unwrap_or(light.side.colour))
+        });
+        let colour = (sum / points.len() as f32).to_array();
+        self.reflect(light.side, light.centroid, light.geometric, colour)
+    }
+
+    /// The Gouraud colour of the vertex `point` of a facet lit as `light`
+    /// says. With a vertex normal that can be normalised, it depends on
+    /// the facet only through [`FacetLight::reversed`] (the side drawn and
+    /// the sign of the normal).
+    pub fn shade_vertex(&self, light: &FacetLight, point: &SurfacePoint) -> [f32; 3] {
+        let normal = point.normal.map_or(light.geometric, |n| {
+            n.normalize_or(light.geometric) * if light.reversed { -1.0 } else { 1.0 }
+        });
+        let colour = point.colour.unwrap_or(light.side.colour);
+        self.reflect(light.side, point.world, normal, colour)
     }
 
     /// Depth cueing of a colour at NPC depth `npc_z` (lines, markers, text,
@@ -427,6 +472,7 @@ impl Shader {
         let mut ambient = Vec3::ZERO;
         let mut diffuse = Vec3::ZERO;
         let mut specular = Vec3::ZERO;
+        let specular_too = equation == ReflectanceEquation::AmbientDiffuseSpecular;
         for light in &self.lights {
             let Some(incident) = incidence(light, point) else {
                 if let LightSource::Ambient { colour } = light {
@@ -439,6 +485,9 @@ impl Shader {
                 continue;
             }
             diffuse += incident.intensity * n_dot_l;
+            if !specular_too {
+                continue;
+            }
             let reflected = 2.0 * n_dot_l * normal - incident.towards_light;
             let r_dot_v = reflected.normalize_or_zero().dot(view);
             if r_dot_v > 0.0 {
@@ -449,7 +498,7 @@ impl Shader {
         if equation != ReflectanceEquation::Ambient {
             total += k.diffuse * intrinsic * diffuse;
         }
-        if equation == ReflectanceEquation::AmbientDiffuseSpecular {
+        if specular_too {
             total += k.specular * specular_colour * specular;
         }
         clamp(total)

@@ -49,11 +49,13 @@
 //! normals from the grid's differences), in the interior colour, HOLLOW
 //! drawing the surface's four boundary curves.
 
+use std::cell::Cell;
+
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use lyon_tessellation::geometry_builder::{BuffersBuilder, VertexBuffers};
 use lyon_tessellation::math::point;
 use lyon_tessellation::path::Path;
-use lyon_tessellation::{FillOptions, FillRule, FillVertex};
+use lyon_tessellation::{FillOptions, FillRule, FillTessellator, FillVertex};
 use phigs_protocol::{
     CurveApproximation, FillAreaSetData, InteriorStyle, PolylineShadingMethod, ShadingMethod,
     SurfaceApproximation, VertexData,
@@ -62,8 +64,8 @@ use phigs_protocol::{
 use super::{clip_to_side, flat, DepthPlane, Interior, Projection, Triangles, FILL_TOLERANCE};
 use crate::css::plus::{NurbsCurve, NurbsSurface};
 use crate::css::Boundaries;
-use crate::render::clip::Plane;
-use crate::render::lighting::{Facing, SurfacePoint};
+use crate::render::clip::{self, Plane};
+use crate::render::lighting::{FacetLight, Facing, SurfacePoint};
 use crate::render::{linetype, nurbs};
 use crate::traverse::{DrawItem, Edge, FacetShape, SurfaceCriteria};
 
@@ -146,6 +148,127 @@ fn clip_coloured_polygon(points: &[Coloured], planes: &[Plane]) -> Vec<Coloured>
     polygon
 }
 
+/// The triangles lyon's fill tessellator makes of `rings` (device points
+/// with colours) filled even-odd, each corner with its colour; none when
+/// it fails.
+fn lyon_fill(fill: &mut FillTessellator, rings: &[Vec<(Vec3, Vec3)>]) -> Vec<[(Vec2, Vec3); 3]> {
+    let mut path = Path::builder_with_attributes(3);
+    for ring in rings {
+        let mut corners = ring.iter();
+        if let Some((p, c)) = corners.next() {
+            path.begin(point(p.x, p.y), &c.to_array());
+            for (p, c) in corners {
+                path.line_to(point(p.x, p.y), &c.to_array());
+            }
+            path.end(true);
+        }
+    }
+    let path = path.build();
+    let mut buffers: VertexBuffers<(Vec2, Vec3), u32> = VertexBuffers::new();
+    let options = FillOptions::tolerance(FILL_TOLERANCE).with_fill_rule(FillRule::EvenOdd);
+    let result = fill.tessellate_path(
+        &path,
+        &options,
+        &mut BuffersBuilder::new(&mut buffers, |mut v: FillVertex| {
+            let p = v.position();
+            let c = v.interpolated_attributes();
+            let colour = Vec3::new(
+                c.first().copied().unwrap_or(0.0),
+                c.get(1).copied().unwrap_or(0.0),
+                c.get(2).copied().unwrap_or(0.0),
+            );
+            (Vec2::new(p.x, p.y), colour)
+        }),
+    );
+    if let Err(error) = result {
+        tracing::warn!(%error, "a facet could not be tessellated and is not drawn");
+        return Vec::new();
+    }
+    let corner = |i: u32| {
+        buffers
+            .vertices
+            .get(i as usize)
+            .copied()
+            .unwrap_or((Vec2::ZERO, Vec3::ZERO))
+    };
+    buffers
+        .indices
+        .chunks_exact(3)
+        .map(|t| [corner(t[0]), corner(t[1]), corner(t[2])])
+        .collect()
+}
+
+/// The two triangles lyon's fill tessellator makes of `ring` when it is a
+/// strictly convex quadrilateral, not nearly degenerate, in device
+/// coordinates: indices of its corners, in lyon's order, so that such a
+/// quadrilateral (a mesh cell, most often) is filled exactly as lyon fills
+/// it without a sweep. `None` for any other ring, which lyon fills.
+///
+/// Lyon sweeps the corners in order of y, then x. The diagonal joins the
+/// first corner's neighbours when the opposite corner comes last, else
+/// the first corner and the opposite one; the corners of each triangle
+/// come in the order its monotone tessellator emits them (the test
+/// `convex_quads_split_as_lyon_does` checks the table against lyon).
+fn convex_quad_split(ring: &[(Vec3, Vec3)]) -> Option<[[usize; 3]; 2]> {
+    let &[a, b, c, d] = ring else {
+        return None;
+    };
+    let corners = [a, b, c, d].map(|(p, _)| p.truncate());
+    let turns: [f32; 4] = std::array::from_fn(|k| {
+        let (p, q, r) = (corners[k], corners[(k + 1) % 4], corners[(k + 2) % 4]);
+        let (along, next) = (q - p, r - q);
+        let turn = along.perp_dot(next);
+        // Nearly straight corners (and short edges) are left to lyon.
+        if turn.abs() > 1e-3 * along.length() * next.length() && along.length_squared() > 1e-6 {
+            turn
+        } else {
+            f32::NAN
+        }
+    });
+    // Thin quadrilaterals (a corner within a pixel of the line of an edge
+    // it is not on) are left to lyon, which drops slivers of them.
+    let thin = (0..4).any(|k| {
+        let (p, q) = (corners[k], corners[(k + 1) % 4]);
+        let length = p.distance(q);
+        [2, 3]
+            .iter()
+            .any(|&j| (q - p).perp_dot(corners[(k + j) % 4] - p).abs() < length)
+    });
+    if thin {
+        return None;
+    }
+    let counter_clockwise = if turns.iter().all(|&t| t > 0.0) {
+        true
+    } else if turns.iter().all(|&t| t < 0.0) {
+        false
+    } else {
+        return None;
+    };
+    let mut order = [0, 1, 2, 3];
+    order.sort_by(|&i, &j| {
+        let (p, q) = (corners[i], corners[j]);
+        p.y.partial_cmp(&q.y)
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(p.x.partial_cmp(&q.x).unwrap_or(std::cmp::Ordering::Equal))
+    });
+    // Corners from the first swept: 0 first, 1 after it round the ring,
+    // 2 opposite, 3 before it.
+    let first = order[0];
+    let from_first = order.map(|k| (k + 4 - first) % 4);
+    let split = match (counter_clockwise, from_first) {
+        (false, [0, 1, 2, 3]) => [[0, 1, 2], [0, 2, 3]],
+        (false, [0, 1, 3, 2]) => [[0, 1, 3], [3, 1, 2]],
+        (false, [0, 3, 1, 2]) => [[3, 0, 1], [3, 1, 2]],
+        (false, [0, 3, 2, 1]) => [[3, 0, 2], [2, 0, 1]],
+        (true, [0, 1, 2, 3]) => [[1, 0, 2], [2, 0, 3]],
+        (true, [0, 1, 3, 2]) => [[1, 0, 3], [1, 3, 2]],
+        (true, [0, 3, 1, 2]) => [[0, 3, 1], [1, 3, 2]],
+        (true, [0, 3, 2, 1]) => [[0, 3, 2], [0, 2, 1]],
+        _ => return None,
+    };
+    Some(split.map(|triangle| triangle.map(|k| (k + first) % 4)))
+}
+
 /// The parameter range `[t0, t1]` of the segment a-b inside every plane,
 /// if any.
 fn clip_segment(a: Vec4, b: Vec4, planes: &[Plane], range: [f32; 2]) -> Option<[f32; 2]> {
@@ -201,6 +324,17 @@ impl Projection<'_> {
     /// The visible part of the polygon with world corners and colours, in
     /// device coordinates (with depth).
     fn coloured_polygon(&self, ring: &[(Vec3, Vec3)]) -> Vec<(Vec3, Vec3)> {
+        let inside = |&(p, _): &(Vec3, Vec3)| {
+            let world = p.extend(1.0);
+            clip::contains(&self.world_planes, world)
+                && clip::contains(&self.view.planes, self.to_npc(world))
+        };
+        if ring.iter().all(inside) {
+            return ring
+                .iter()
+                .map(|&(p, c)| (self.to_device3(self.to_npc(p.extend(1.0))), c))
+                .collect();
+        }
         let world: Vec<Coloured> = ring.iter().map(|&(p, c)| (p.extend(1.0), c)).collect();
         let inside = clip_coloured_polygon(&world, &self.world_planes);
         let npc: Vec<Coloured> = inside.iter().map(|&(p, c)| (self.to_npc(p), c)).collect();
@@ -208,6 +342,29 @@ impl Projection<'_> {
             .into_iter()
             .map(|(p, c)| (self.to_device3(p), c))
             .collect()
+    }
+
+    /// Whether the world `points` are all outside one modelling clipping
+    /// plane, or, all inside those, all outside one view clipping plane:
+    /// then clipping leaves nothing of a polygon or polyline through them.
+    /// (Where modelling clipping cuts corners off, the view planes are not
+    /// tried: they clip the new corners, not these.)
+    fn wholly_outside(&self, points: impl Iterator<Item = Vec3> + Clone) -> bool {
+        let outside = |plane: &Plane, p: Vec4| !clip::contains(std::slice::from_ref(plane), p);
+        let world = points.map(|p| p.extend(1.0));
+        if self
+            .world_planes
+            .iter()
+            .any(|plane| world.clone().all(|p| outside(plane, p)))
+        {
+            return true;
+        }
+        world.clone().all(|p| clip::contains(&self.world_planes, p))
+            && self
+                .view
+                .planes
+                .iter()
+                .any(|plane| world.clone().all(|p| outside(plane, self.to_npc(p))))
     }
 
     /// Device point of a modelling point, unclipped.
@@ -243,10 +400,12 @@ impl Triangles {
         let set = |this: &mut Self, set: &FillAreaSetData| {
             let rings: Vec<Vec<FacetVertex>> =
                 set.boundaries.iter().map(|b| model.ring(b)).collect();
+            let rings: Vec<&[FacetVertex]> = rings.iter().map(Vec::as_slice).collect();
             let facet = Facet {
                 rings: &rings,
                 colour: set.facet_colour,
                 normal: set.facet_normal.and_then(|n| model.normal(n)),
+                shared: None,
             };
             this.facet(&facet, interior, edge, item, world_from_model, projection);
         };
@@ -259,17 +418,18 @@ impl Triangles {
             }
             FacetShape::TriangleStrip(strip) => {
                 let vertices = model.ring(&strip.vertices);
-                for (i, triangle) in vertices.windows(3).enumerate() {
+                let lit = SharedLighting::new(vertices.len());
+                for i in 0..vertices.len().saturating_sub(2) {
                     // Odd triangles are turned round, so that every
                     // triangle of the strip runs the way its first does.
-                    let ring = if i % 2 == 0 {
-                        triangle.to_vec()
+                    let corners = if i % 2 == 0 {
+                        [i, i + 1, i + 2]
                     } else {
-                        vec![triangle[1], triangle[0], triangle[2]]
+                        [i + 1, i, i + 2]
                     };
-                    let rings = [ring];
+                    let ring = corners.map(|k| vertices[k]);
                     let facet = Facet {
-                        rings: &rings,
+                        rings: &[&ring],
                         colour: strip
                             .facets
                             .colours
@@ -282,6 +442,7 @@ impl Triangles {
                             .as_ref()
                             .and_then(|n| n.0.get(i))
                             .and_then(|&n| model.normal(n)),
+                        shared: Some((&corners, &lit)),
                     };
                     self.facet(&facet, interior, edge, item, world_from_model, projection);
                 }
@@ -292,19 +453,20 @@ impl Triangles {
                 if vertices.len() != columns * rows {
                     return;
                 }
+                let lit = SharedLighting::new(vertices.len());
                 for row in 0..rows.saturating_sub(1) {
                     for column in 0..columns.saturating_sub(1) {
                         let cell = row * (columns - 1) + column;
-                        let at = |r: usize, c: usize| vertices[r * columns + c];
-                        let ring = vec![
-                            at(row, column),
-                            at(row, column + 1),
-                            at(row + 1, column + 1),
-                            at(row + 1, column),
+                        let index = |r: usize, c: usize| r * columns + c;
+                        let corners = [
+                            index(row, column),
+                            index(row, column + 1),
+                            index(row + 1, column + 1),
+                            index(row + 1, column),
                         ];
-                        let rings = [ring];
+                        let ring = corners.map(|k| vertices[k]);
                         let facet = Facet {
-                            rings: &rings,
+                            rings: &[&ring],
                             colour: mesh
                                 .facets
                                 .colours
@@ -317,6 +479,7 @@ impl Triangles {
                                 .as_ref()
                                 .and_then(|n| n.0.get(cell))
                                 .and_then(|&n| model.normal(n)),
+                            shared: Some((&corners, &lit)),
                         };
                         self.facet(&facet, interior, edge, item, world_from_model, projection);
                     }
@@ -335,12 +498,18 @@ impl Triangles {
         world_from_model: Mat4,
         projection: &Projection,
     ) {
-        let rings: Vec<&[FacetVertex]> = facet
-            .rings
-            .iter()
-            .map(Vec::as_slice)
-            .filter(|ring| !ring.is_empty())
-            .collect();
+        let nonempty: Vec<&[FacetVertex]>;
+        let rings = if facet.rings.iter().all(|ring| !ring.is_empty()) {
+            facet.rings
+        } else {
+            nonempty = facet
+                .rings
+                .iter()
+                .copied()
+                .filter(|ring| !ring.is_empty())
+                .collect();
+            &nonempty
+        };
         let Some(first) = rings.iter().find(|ring| ring.len() >= 3) else {
             return;
         };
@@ -377,30 +546,52 @@ impl Triangles {
         } else {
             interior.style
         };
-        let flat_colour = facet
-            .colour
-            .or_else(|| first.first().and_then(|v| v.colour));
-        let points: Vec<SurfacePoint> = rings
-            .iter()
-            .flat_map(|ring| ring.iter())
-            .map(|v| SurfacePoint {
-                world: v.world,
-                normal: v.normal,
-                colour: match shading {
-                    ShadingMethod::Colour => v.colour.or(facet.colour),
-                    ShadingMethod::None => flat_colour,
-                },
-            })
-            .collect();
         let lit_normal = if normal == Vec3::ZERO {
             Vec3::Z
         } else {
             normal
         };
-        let Some(colours) = self.shader.shade_facet(&points, lit_normal) else {
+        let flat_colour = facet
+            .colour
+            .or_else(|| first.first().and_then(|v| v.colour));
+        let vertices = || rings.iter().flat_map(|ring| ring.iter());
+        let centroid = vertices().map(|v| v.world).sum::<Vec3>() / vertices().count() as f32;
+        let Some(light) = self.shader.light_facet(centroid, lit_normal) else {
             return;
         };
-        let mut colours = colours.into_iter().map(Vec3::from_array);
+        if projection.wholly_outside(vertices().map(|v| v.world)) {
+            if !matches!(style, InteriorStyle::Empty | InteriorStyle::Hollow) {
+                // The depth that filling nothing leaves.
+                self.depth = DepthPlane::fit(&[]);
+            }
+        } else {
+            let colours = self.lit_colours(facet, rings, (shading, flat_colour), &light);
+            self.facet_interior(rings, colours, style, projection);
+        }
+        if let Some(edge) = edge {
+            self.set_colour(&edge.colour, item.highlighted);
+            for ring in rings {
+                let mut boundary: Vec<Vec4> = ring.iter().map(|v| v.world.extend(1.0)).collect();
+                if boundary.len() >= 3 {
+                    boundary.push(boundary[0]);
+                }
+                for piece in projection.polyline(&boundary) {
+                    self.styled_polyline(&piece, edge.edgetype, edge.width.max(1.0));
+                }
+            }
+        }
+    }
+
+    /// The interior of a facet whose boundaries `rings` have vertices lit
+    /// in `colours` (in order), drawn in `style` (not PATTERN or HATCH).
+    fn facet_interior(
+        &mut self,
+        rings: &[&[FacetVertex]],
+        colours: Vec<Vec3>,
+        style: InteriorStyle,
+        projection: &Projection,
+    ) {
+        let mut colours = colours.into_iter();
         let coloured: Vec<Vec<(Vec3, Vec3)>> = rings
             .iter()
             .map(|ring| {
@@ -433,84 +624,93 @@ impl Triangles {
                     .map(|ring| ring.iter().map(|&(p, _)| p).collect())
                     .collect();
                 self.depth = DepthPlane::fit(&depth_rings);
-                for triangle in self.coloured_fill(&device) {
-                    self.coloured_triangle(triangle);
-                }
-            }
-        }
-        if let Some(edge) = edge {
-            self.set_colour(&edge.colour, item.highlighted);
-            for ring in &rings {
-                let mut boundary: Vec<Vec4> = ring.iter().map(|v| v.world.extend(1.0)).collect();
-                if boundary.len() >= 3 {
-                    boundary.push(boundary[0]);
-                }
-                for piece in projection.polyline(&boundary) {
-                    self.styled_polyline(&piece, edge.edgetype, edge.width.max(1.0));
-                }
+                self.coloured_fill(&device);
             }
         }
     }
 
-    /// The triangles filling `rings` (device points with colours) even-odd,
-    /// each corner with its colour.
-    fn coloured_fill(&mut self, rings: &[Vec<(Vec3, Vec3)>]) -> Vec<[(Vec2, Vec3); 3]> {
+    /// The colours of the vertices of `rings` (the facet's boundaries, none
+    /// empty), in order, lit as `light` says:
+    /// [`Shader::shade_facet`](crate::render::lighting::Shader::shade_facet)
+    /// of its vertices with their intrinsic colours for `shading` (the flat
+    /// colour the facet's, else its first vertex's), a mesh's vertices lit
+    /// once for all the cells that share them.
+    fn lit_colours(
+        &self,
+        facet: &Facet,
+        rings: &[&[FacetVertex]],
+        (shading, flat_colour): (ShadingMethod, Option<[f32; 3]>),
+        light: &FacetLight,
+    ) -> Vec<Vec3> {
+        let vertices = || rings.iter().flat_map(|ring| ring.iter());
+        let count = vertices().count();
+        let point = |v: &FacetVertex| SurfacePoint {
+            world: v.world,
+            normal: v.normal,
+            colour: match shading {
+                ShadingMethod::Colour => v.colour.or(facet.colour),
+                ShadingMethod::None => flat_colour,
+            },
+        };
+        if light.side().shading == ShadingMethod::None {
+            let points: Vec<SurfacePoint> = vertices().map(point).collect();
+            let colour = Vec3::from_array(self.shader.shade_flat(light, &points));
+            return vec![colour; count];
+        }
+        // A vertex lit the same in every cell: its own normal, and its own
+        // colour or the side's.
+        let shareable = |v: &FacetVertex| {
+            v.normal.is_some_and(|n| n.try_normalize().is_some())
+                && shading == ShadingMethod::Colour
+                && (v.colour.is_some() || facet.colour.is_none())
+        };
+        let side = usize::from(light.reversed());
+        vertices()
+            .enumerate()
+            .map(|(k, v)| {
+                let shared = facet
+                    .shared
+                    .filter(|_| shareable(v))
+                    .and_then(|(corners, lit)| lit.lit.get(*corners.get(k)?));
+                let Some(slot) = shared else {
+                    return self.shader.shade_vertex(light, &point(v));
+                };
+                let mut colours = slot.get();
+                let colour = *colours[side]
+                    .get_or_insert_with(|| self.shader.shade_vertex(light, &point(v)));
+                slot.set(colours);
+                colour
+            })
+            .map(Vec3::from_array)
+            .collect()
+    }
+
+    /// Fills `rings` (device points with colours) even-odd with
+    /// [`Triangles::coloured_triangle`]s, each corner in its colour.
+    fn coloured_fill(&mut self, rings: &[Vec<(Vec3, Vec3)>]) {
         if !rings
             .iter()
             .flatten()
             .all(|(p, c)| p.is_finite() && c.is_finite())
         {
-            return Vec::new();
+            return;
         }
         if let [ring] = rings {
+            let corner = |k: usize| (ring[k].0.truncate(), ring[k].1);
             if ring.len() == 3 {
-                return vec![[0, 1, 2].map(|k| (ring[k].0.truncate(), ring[k].1))];
+                self.coloured_triangle([0, 1, 2].map(corner));
+                return;
             }
-        }
-        let mut path = Path::builder_with_attributes(3);
-        for ring in rings {
-            let mut corners = ring.iter();
-            if let Some((p, c)) = corners.next() {
-                path.begin(point(p.x, p.y), &c.to_array());
-                for (p, c) in corners {
-                    path.line_to(point(p.x, p.y), &c.to_array());
+            if let Some(split) = convex_quad_split(ring) {
+                for triangle in split {
+                    self.coloured_triangle(triangle.map(corner));
                 }
-                path.end(true);
+                return;
             }
         }
-        let path = path.build();
-        let mut buffers: VertexBuffers<(Vec2, Vec3), u32> = VertexBuffers::new();
-        let options = FillOptions::tolerance(FILL_TOLERANCE).with_fill_rule(FillRule::EvenOdd);
-        let result = self.fill.tessellate_path(
-            &path,
-            &options,
-            &mut BuffersBuilder::new(&mut buffers, |mut v: FillVertex| {
-                let p = v.position();
-                let c = v.interpolated_attributes();
-                let colour = Vec3::new(
-                    c.first().copied().unwrap_or(0.0),
-                    c.get(1).copied().unwrap_or(0.0),
-                    c.get(2).copied().unwrap_or(0.0),
-                );
-                (Vec2::new(p.x, p.y), colour)
-            }),
-        );
-        if let Err(error) = result {
-            tracing::warn!(%error, "a facet could not be tessellated and is not drawn");
-            return Vec::new();
+        for triangle in lyon_fill(&mut self.fill, rings) {
+            self.coloured_triangle(triangle);
         }
-        let corner = |i: u32| {
-            buffers
-                .vertices
-                .get(i as usize)
-                .copied()
-                .unwrap_or((Vec2::ZERO, Vec3::ZERO))
-        };
-        buffers
-            .indices
-            .chunks_exact(3)
-            .map(|t| [corner(t[0]), corner(t[1]), corner(t[2])])
-            .collect()
     }
 
     /// A triangle whose corners have their own colours, at the depth of
@@ -532,32 +732,35 @@ impl Triangles {
             let wc = (b - a).perp_dot(p - a) / area;
             corners[0].1 * (1.0 - wb - wc) + corners[1].1 * wb + corners[2].1 * wc
         };
-        let polygon: Vec<Vec2> = match self.scissor {
-            Some(rect) if !positions.iter().all(|&p| rect.contains(p)) => {
-                rect.clip_triangle(positions)
-            }
-            _ => positions.to_vec(),
-        };
         let saved = self.colour;
-        let mut made = Vec::with_capacity(9);
-        let vertex = |this: &Self, p: Vec2| {
+        let vertex = |this: &mut Self, p: Vec2| {
+            let [r, g, b] = colour_at(p).to_array();
+            this.colour = [r, g, b, 1.0];
             let z = this.depth.at(p);
-            super::DeviceVertex {
+            let vertex = super::DeviceVertex {
                 position: p.to_array(),
                 depth: z,
                 colour: this.vertex_colour(p, z),
                 hidden_surface: this.hidden_surface,
-            }
+            };
+            this.vertices.push(vertex);
         };
-        for k in 1..polygon.len().saturating_sub(1) {
-            for p in [polygon[0], polygon[k], polygon[k + 1]] {
-                let [r, g, b] = colour_at(p).to_array();
-                self.colour = [r, g, b, 1.0];
-                made.push(vertex(self, p));
+        match self.scissor {
+            Some(rect) if !positions.iter().all(|&p| rect.contains(p)) => {
+                let polygon = rect.clip_triangle(positions);
+                for k in 1..polygon.len().saturating_sub(1) {
+                    for p in [polygon[0], polygon[k], polygon[k + 1]] {
+                        vertex(self, p);
+                    }
+                }
+            }
+            _ => {
+                for p in positions {
+                    vertex(self, p);
+                }
             }
         }
         self.colour = saved;
-        self.vertices.extend(made);
     }
 
     /// A visible run of a line (device points with depth and colours),
@@ -850,11 +1053,11 @@ impl Triangles {
                 if ring.len() < 3 {
                     continue;
                 }
-                let rings = [ring];
                 let facet = Facet {
-                    rings: &rings,
+                    rings: &[&ring],
                     colour: None,
                     normal: None,
+                    shared: None,
                 };
                 self.facet(&facet, &interior, None, item, world_from_model, projection);
             }
@@ -864,10 +1067,31 @@ impl Triangles {
 
 /// A planar facet: its boundaries and its own colour and normal.
 struct Facet<'a> {
-    rings: &'a [Vec<FacetVertex>],
+    rings: &'a [&'a [FacetVertex]],
     colour: Option<[f32; 3]>,
     /// World coordinates.
     normal: Option<Vec3>,
+    /// For a cell of a mesh (one boundary): where its corners are among
+    /// the mesh's vertices, and the mesh's lit vertex colours.
+    shared: Option<(&'a [usize], &'a SharedLighting)>,
+}
+
+/// The Gouraud colours of a mesh's vertices, each lit once for every cell
+/// that shares it. A vertex with its own normal and a colour that is not
+/// the cell's is lit the same in every cell that is drawn with the same
+/// side ([`Shader::shade_vertex`](crate::render::lighting::Shader::shade_vertex)).
+struct SharedLighting {
+    /// Per vertex: its colour lit on a front face (or an undistinguished
+    /// back face), and on a distinguished back face.
+    lit: Vec<Cell<[Option<[f32; 3]>; 2]>>,
+}
+
+impl SharedLighting {
+    fn new(vertices: usize) -> Self {
+        Self {
+            lit: vec![Cell::new([None; 2]); vertices],
+        }
+    }
 }
 
 #[cfg(test)]
@@ -897,6 +1121,57 @@ mod tests {
                 assert_eq!(c, red);
             }
         }
+    }
+
+    #[test]
+    fn convex_quads_split_as_lyon_does() {
+        let mut seed = 7_u64;
+        let mut random = move || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 40) as f32 / (1_u64 << 24) as f32
+        };
+        let mut fill = FillTessellator::new();
+        let mut split = 0;
+        for case in 0..40_000 {
+            // Corners round an ellipse either way, or anywhere on a small
+            // integer grid (ties in x and y, straight corners, crossings).
+            let quad: Vec<Vec3> = if case % 2 == 0 {
+                let mut angles: Vec<f32> = (0..4).map(|_| random() * 6.3).collect();
+                angles.sort_by(f32::total_cmp);
+                if random() < 0.5 {
+                    angles.reverse();
+                }
+                let (x, y) = (random() * 900.0, random() * 700.0);
+                let (rx, ry) = (0.01 + random() * 30.0, 0.01 + random() * 30.0);
+                angles
+                    .iter()
+                    .map(|a| Vec3::new(x + rx * a.cos(), y + ry * a.sin(), 0.5))
+                    .collect()
+            } else {
+                (0..4)
+                    .map(|_| Vec3::new((random() * 4.0).floor(), (random() * 4.0).floor(), 0.5))
+                    .collect()
+            };
+            let ring: Vec<(Vec3, Vec3)> = quad
+                .into_iter()
+                .map(|p| (p, Vec3::new(random(), random(), random())))
+                .collect();
+            let Some(triangles) = convex_quad_split(&ring) else {
+                continue;
+            };
+            split += 1;
+            let ours = triangles.map(|t| t.map(|k| (ring[k].0.truncate(), ring[k].1)));
+            let theirs = lyon_fill(&mut fill, std::slice::from_ref(&ring));
+            let bits = |t: &[(Vec2, Vec3); 3]| t.map(|(p, c)| (p.to_array(), c.to_array()));
+            assert_eq!(
+                theirs.iter().map(bits).collect::<Vec<_>>(),
+                ours.iter().map(bits).collect::<Vec<_>>(),
+                "{ring:?}"
+            );
+        }
+        assert!(split > 10_000, "only {split} quadrilaterals split");
     }
 
     #[test]
