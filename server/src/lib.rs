@@ -14,6 +14,7 @@
 
 pub mod actor;
 mod checks;
+mod crc32;
 pub mod css;
 pub mod durability;
 pub mod hierarchy;

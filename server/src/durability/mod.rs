@@ -55,7 +55,6 @@
 //!   workstation windows and viewports and HLHSR modes of a deferring
 //!   workstation as current ones.
 
-pub mod crc32;
 pub mod records;
 
 use std::fs::{self, File, OpenOptions};

@@ -6,7 +6,7 @@
 use phigs_protocol::codec::{self, CodecError};
 use phigs_protocol::Operation;
 
-use super::crc32::crc32;
+use crate::crc32::crc32;
 
 /// Bytes before a record's payload: its length and its checksum.
 pub const RECORD_HEADER: usize = 8;

@@ -16,7 +16,7 @@ use std::collections::BTreeMap;
 
 use phigs_protocol::{codec, Operation, PROTOCOL_VERSION};
 
-use super::crc32::crc32;
+use crate::crc32::crc32;
 use crate::css::Element;
 
 /// The first eight bytes of every archive file: a byte with the high bit

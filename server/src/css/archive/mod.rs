@@ -17,7 +17,6 @@
 //! warnings, which session holds which file) is the actor's business
 //! (`actor/archive_ops.rs`); this module knows nothing of sessions.
 
-mod crc32;
 pub mod format;
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -270,9 +269,9 @@ mod tests {
     use glam::{Mat4, Vec3};
     use phigs_protocol::{CompositionType, PathOrder};
 
-    use super::crc32::crc32;
     use super::format::HEADER_LEN;
     use super::*;
+    use crate::crc32::crc32;
 
     fn decode(bytes: &[u8]) -> Result<Archive, Damage> {
         Archive::from_bytes(bytes, 1000)

@@ -1,4 +1,5 @@
-//! CRC-32 (ISO-HDLC: the checksum of zlib, PNG and Ethernet).
+//! CRC-32 (ISO-HDLC: the checksum of zlib, PNG and Ethernet), which checks
+//! archive files and the durability journal's and snapshot's records.
 //!
 //! Polynomial 0x04C11DB7 processed least significant bit first (reflected
 //! 0xEDB88320), initial value and final XOR 0xFFFFFFFF. The check value of
