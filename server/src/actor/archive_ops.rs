@@ -755,3 +755,21 @@ fn structures(ids: &[i32]) -> String {
         (_, None) => "no structures".to_owned(),
     }
 }
+
+/// Whether `op` changes only archive files or the session's archive state
+/// (open files, conflict resolution), never the structure store: what an
+/// atomic batch cannot undo and what the journal does not replay.
+pub(super) fn changes_archive_state_only(op: &Operation) -> bool {
+    matches!(
+        op,
+        Operation::OpenArchiveFile { .. }
+            | Operation::CloseArchiveFile { .. }
+            | Operation::ArchiveStructures { .. }
+            | Operation::ArchiveStructureNetworks { .. }
+            | Operation::ArchiveAllStructures { .. }
+            | Operation::DeleteStructuresFromArchive { .. }
+            | Operation::DeleteStructureNetworksFromArchive { .. }
+            | Operation::DeleteAllStructuresFromArchive { .. }
+            | Operation::SetConflictResolution { .. }
+    )
+}

@@ -24,7 +24,7 @@ use phigs_protocol::{Batch, ErrorCode, Operation, PhigsError, ServerMessage, Wor
 
 use super::render_thread::RenderJob;
 use super::session_ops::{SessionSaved, SessionSnapshot};
-use super::{node_ops, playback, Actor, SessionId};
+use super::{archive_ops, node_ops, playback, Actor, SessionId};
 use crate::css::StructureStore;
 use crate::workstation::Workstation;
 
@@ -136,16 +136,8 @@ impl Actor {
     /// Why `op` cannot be part of an atomic batch, if it cannot.
     fn irreversible(&self, op: &Operation) -> Option<String> {
         let refused = match op {
-            Operation::OpenArchiveFile { .. }
-            | Operation::CloseArchiveFile { .. }
-            | Operation::ArchiveStructures { .. }
-            | Operation::ArchiveStructureNetworks { .. }
-            | Operation::ArchiveAllStructures { .. }
-            | Operation::DeleteStructuresFromArchive { .. }
-            | Operation::DeleteStructureNetworksFromArchive { .. }
-            | Operation::DeleteAllStructuresFromArchive { .. }
-            | Operation::SetConflictResolution { .. }
-            | Operation::AdminSnapshot => true,
+            op if archive_ops::changes_archive_state_only(op) => true,
+            Operation::AdminSnapshot => true,
             Operation::OpenWorkstation { kind, .. } => {
                 matches!(kind, WorkstationType::Window { .. })
             }

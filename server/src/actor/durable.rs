@@ -18,7 +18,7 @@ use std::io;
 use phigs_protocol::{ErrorCode, Operation, Reply};
 
 use super::apply::{Failure, Outcome};
-use super::{Actor, Command, SessionId};
+use super::{archive_ops, Actor, Command, SessionId};
 use crate::durability::{self, FsyncMode, Journal, Mark, StateConfig};
 
 /// The session the snapshot's state operations are applied as.
@@ -54,16 +54,8 @@ fn keeping(op: &Operation) -> Keeping {
         Operation::RetrieveStructures { .. }
         | Operation::RetrieveStructureNetworks { .. }
         | Operation::RetrieveAllStructures { .. } => Keeping::Snapshot,
-        Operation::OpenArchiveFile { .. }
-        | Operation::CloseArchiveFile { .. }
-        | Operation::ArchiveStructures { .. }
-        | Operation::ArchiveStructureNetworks { .. }
-        | Operation::ArchiveAllStructures { .. }
-        | Operation::DeleteStructuresFromArchive { .. }
-        | Operation::DeleteStructureNetworksFromArchive { .. }
-        | Operation::DeleteAllStructuresFromArchive { .. }
-        | Operation::SetConflictResolution { .. }
-        | Operation::Subscribe { .. }
+        op if archive_ops::changes_archive_state_only(op) => Keeping::Nothing,
+        Operation::Subscribe { .. }
         | Operation::Unsubscribe { .. }
         | Operation::SubscribeNodeEvents { .. }
         | Operation::NodePlay { .. } => Keeping::Nothing,
