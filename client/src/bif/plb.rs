@@ -52,7 +52,7 @@
 //! colours given by index in vertex or facet data are resolved when the
 //! structure is sent.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::mem::Discriminant;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -843,7 +843,7 @@ impl Runner<'_> {
     /// have, with every `INVOKE_AT_FRAME` entry counted.
     async fn post_reachable(&mut self, body: &[(PathBuf, Statement)]) -> Result<(), PlbError> {
         let mut pending: Vec<(i64, bool)> = Vec::new();
-        let mut seen: Vec<i64> = Vec::new();
+        let mut seen: HashSet<i64> = HashSet::new();
         let references = |statements: &[(PathBuf, Statement)], out: &mut Vec<(i64, bool)>| {
             for (_, statement) in statements {
                 match &statement.entity {
@@ -859,10 +859,9 @@ impl Runner<'_> {
         };
         references(body, &mut pending);
         while let Some((id, executed)) = pending.pop() {
-            if seen.contains(&id) {
+            if !seen.insert(id) {
                 continue;
             }
-            seen.push(id);
             if executed {
                 self.ensure_sent(id).await?;
             }

@@ -572,17 +572,7 @@ impl Translator {
             },
             Entity::Polygon3(polygon) => {
                 let data = &polygon.data;
-                elements::no_edge_visibility(place, data.edge_visibility.is_some())?;
-                let vertex_colours = self.data_colours(
-                    place,
-                    data.vertex_colours.as_ref(),
-                    data.vertex_colour_indices.as_ref(),
-                )?;
-                let facet_colours = self.data_colours(
-                    place,
-                    data.facet_colours.as_ref(),
-                    data.facet_colour_indices.as_ref(),
-                )?;
+                let [vertex_colours, facet_colours] = self.vertex_and_facet_colours(place, data)?;
                 Operation::FillAreaSet3Data {
                     facet_colour: single_facet(place, "facet colours", facet_colours.as_ref())?,
                     facet_normal: single_facet(

@@ -73,7 +73,7 @@
 use phigs_protocol::Operation;
 
 use super::{point3, Place, TranslateError, Translator};
-use crate::bif::ast::{Colour, Entity};
+use crate::bif::ast::{Colour, Entity, VertexData};
 
 mod attributes;
 mod nurbs;
@@ -174,6 +174,27 @@ impl Translator {
             Some(indices) => self.indexed_colours(place, indices).map(Some),
             None => Ok(direct.cloned()),
         }
+    }
+
+    /// The vertex and the facet colours of the data groups `data` (each
+    /// given directly or by index), once `EDGE_VISIBILITY` is refused.
+    pub(super) fn vertex_and_facet_colours(
+        &self,
+        place: Place<'_>,
+        data: &VertexData,
+    ) -> Result<[Option<Vec<Colour>>; 2], TranslateError> {
+        no_edge_visibility(place, data.edge_visibility.is_some())?;
+        let vertex = self.data_colours(
+            place,
+            data.vertex_colours.as_ref(),
+            data.vertex_colour_indices.as_ref(),
+        )?;
+        let facet = self.data_colours(
+            place,
+            data.facet_colours.as_ref(),
+            data.facet_colour_indices.as_ref(),
+        )?;
+        Ok([vertex, facet])
     }
 }
 

@@ -4,7 +4,7 @@
 
 use phigs_protocol::{FacetData, FillAreaSetData, Operation, Points3, VertexData};
 
-use super::{no_edge_visibility, MAX_GENERATED_VERTICES};
+use super::MAX_GENERATED_VERTICES;
 use crate::bif::ast::{self, Colour, Point3};
 use crate::bif::translate::{point3, points3, Place, TranslateError, Translator};
 
@@ -16,21 +16,11 @@ impl Translator {
         strip: &ast::Facets3,
     ) -> Result<Operation, TranslateError> {
         let data = &strip.data;
-        no_edge_visibility(place, data.edge_visibility.is_some())?;
+        let [vertex_colours, facet_colours] = self.vertex_and_facet_colours(place, data)?;
         let vertices = strip.points.len();
         if vertices < 3 {
             return Err(place.invalid(format!("{vertices} vertices make no triangle")));
         }
-        let vertex_colours = self.data_colours(
-            place,
-            data.vertex_colours.as_ref(),
-            data.vertex_colour_indices.as_ref(),
-        )?;
-        let facet_colours = self.data_colours(
-            place,
-            data.facet_colours.as_ref(),
-            data.facet_colour_indices.as_ref(),
-        )?;
         let facets = vertices - 2;
         Ok(Operation::TriangleStrip3Data {
             facets: FacetData {
@@ -77,14 +67,9 @@ impl Translator {
         polygons: &ast::IndexPolygons3,
     ) -> Result<Operation, TranslateError> {
         let data = &polygons.data;
-        no_edge_visibility(place, data.edge_visibility.is_some())?;
+        let [vertex_colours, facet_colours] = self.vertex_and_facet_colours(place, data)?;
         let vertices = polygons.points.len();
         let facets = polygons.facets.len();
-        let vertex_colours = self.data_colours(
-            place,
-            data.vertex_colours.as_ref(),
-            data.vertex_colour_indices.as_ref(),
-        )?;
         let vertex_colours = counted(
             place,
             "vertex colours",
@@ -98,11 +83,6 @@ impl Translator {
             data.vertex_normals.as_deref(),
             vertices,
             "vertices",
-        )?;
-        let facet_colours = self.data_colours(
-            place,
-            data.facet_colours.as_ref(),
-            data.facet_colour_indices.as_ref(),
         )?;
         let facet_colours = counted(
             place,
@@ -167,24 +147,14 @@ impl Translator {
         mesh: &ast::QuadMesh3,
     ) -> Result<Operation, TranslateError> {
         let data = &mesh.data;
-        no_edge_visibility(place, data.edge_visibility.is_some())?;
+        let [vertex_colours, facet_colours] = self.vertex_and_facet_colours(place, data)?;
         bif_mesh(
             place,
             (mesh.rows, mesh.columns),
             &mesh.points,
-            self.data_colours(
-                place,
-                data.vertex_colours.as_ref(),
-                data.vertex_colour_indices.as_ref(),
-            )?
-            .as_deref(),
+            vertex_colours.as_deref(),
             data.vertex_normals.as_deref(),
-            self.data_colours(
-                place,
-                data.facet_colours.as_ref(),
-                data.facet_colour_indices.as_ref(),
-            )?
-            .as_deref(),
+            facet_colours.as_deref(),
             data.facet_normals.as_deref(),
         )
     }
